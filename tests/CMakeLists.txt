@@ -21,3 +21,13 @@ foreach(_dir firmware hal sim_host tools)
     add_subdirectory(${_dir})
   endif()
 endforeach()
+
+# The core's layering (tools/check-layers; the build runs it too).
+if(SKID_CHECK_LAYERS_COMMAND)
+  add_test(NAME core_layering COMMAND ${SKID_CHECK_LAYERS_COMMAND})
+  set_tests_properties(core_layering PROPERTIES LABELS "firmware;layering")
+  add_test(NAME check_layers_rejects_violations
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.sh ${Python3_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR}/tools/check-layers)
+  set_tests_properties(check_layers_rejects_violations PROPERTIES LABELS "layering" PASS_REGULAR_EXPRESSION "PASS")
+endif()

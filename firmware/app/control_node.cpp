@@ -46,8 +46,8 @@ class Text {
 
 }  // namespace
 
-control::ConfigError ControlNodeConfig::check() const {
-  const control::ConfigError e = startup.check();
+config::ConfigError ControlNodeConfig::check() const {
+  const config::ConfigError e = startup.check();
   if (!e.ok()) return e;
   if (period_us == 0) return {"period_us", "> 0"};
   if (feedback_deadline_us == 0 || feedback_deadline_us > period_us) return {"feedback_deadline_us", "1..period_us"};
@@ -98,7 +98,7 @@ void ControlNode::start(std::uint64_t now_us) {
   theta_.reset();
   if (!config_.check().ok()) {
     phase_ = NodePhase::kStartup;
-    const control::ConfigError e = config_.check();
+    const config::ConfigError e = config_.check();
     fail("invalid configuration: ", 0, 0, e.field);
     return;
   }

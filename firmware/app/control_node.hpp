@@ -30,7 +30,7 @@
 #include "canopen/frame_sink.hpp"
 #include "canopen/robot_bus_layout.hpp"
 #include "canopen/startup_sequencer.hpp"
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "control/tracking_controller.hpp"
 #include "model/input_map.hpp"
 #include "model/vehicle_params.hpp"
@@ -46,7 +46,7 @@ struct ControlNodeConfig {
   std::uint32_t feedback_deadline_us = 1000;
   std::uint32_t max_missing_cycles = 3;  ///< consecutive cycles without complete feedback -> failed
 
-  control::ConfigError check() const;
+  config::ConfigError check() const;
 };
 
 enum class NodePhase : std::uint8_t { kIdle = 0, kStartup, kRunning, kFinished, kFailed };

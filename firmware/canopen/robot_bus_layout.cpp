@@ -7,7 +7,7 @@
 
 namespace skid::canopen {
 
-control::ConfigError RobotBusLayout::check() const {
+config::ConfigError RobotBusLayout::check() const {
   for (int i = 0; i < kWheelCount; ++i) {
     if (!is_valid_node_id(drive_node[i])) return {"drive_node", "1..127"};
     for (int j = 0; j < i; ++j)

@@ -20,7 +20,7 @@
 #include <cstdint>
 
 #include "canopen/301/pdo.hpp"
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "hal/can_frame.hpp"
 
 namespace skid::canopen {
@@ -65,7 +65,7 @@ struct RobotBusLayout {
   std::uint16_t heartbeat_producer_ms = 100;  ///< 0x1017 of every node
   std::uint16_t heartbeat_timeout_ms = 250;   ///< the master's consumer timeout per node
 
-  control::ConfigError check() const;
+  config::ConfigError check() const;
 
   std::uint8_t target_transmission_type() const { return actuation_delay_periods == 0 ? 255 : 1; }
   std::uint8_t position_transmission_type() const {

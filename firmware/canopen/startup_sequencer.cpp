@@ -5,8 +5,8 @@
 
 namespace skid::canopen {
 
-control::ConfigError StartupConfig::check() const {
-  const control::ConfigError e = layout.check();
+config::ConfigError StartupConfig::check() const {
+  const config::ConfigError e = layout.check();
   if (!e.ok()) return e;
   if (boot_up_timeout_us == 0) return {"boot_up_timeout_us", "> 0"};
   if (sdo_timeout_us == 0) return {"sdo_timeout_us", "> 0"};

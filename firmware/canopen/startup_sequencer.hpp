@@ -18,7 +18,7 @@
 #include "canopen/402/cia402.hpp"
 #include "canopen/frame_sink.hpp"
 #include "canopen/robot_bus_layout.hpp"
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 
 namespace skid::canopen {
 
@@ -30,7 +30,7 @@ struct StartupConfig {
   std::uint64_t controlword_retry_us = 100000;
   std::uint16_t max_torque_permille = 1000;  ///< 0x6072, per mille of the rated torque
 
-  control::ConfigError check() const;
+  config::ConfigError check() const;
 };
 
 inline constexpr std::size_t kStartupScriptCapacity = 40;

@@ -45,7 +45,7 @@
 // z. y, eta, det_kg are NaN (IOL only).
 #pragma once
 
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "control/controller_model.hpp"
 #include "control/tracking_controller.hpp"
 #include "math/rotation.hpp"
@@ -75,7 +75,7 @@ struct BacksteppingGains {
   S mu_min = S(0.05);      ///< lower bound of mu_hat [-]
   S mu_max = S(3);         ///< upper bound of mu_hat [-]
 
-  ConfigError check() const;
+  config::ConfigError check() const;
 
   template <class T>
   BacksteppingGains<T> cast() const {
@@ -84,7 +84,7 @@ struct BacksteppingGains {
 };
 
 template <class S>
-ConfigError BacksteppingGains<S>::check() const {
+config::ConfigError BacksteppingGains<S>::check() const {
   auto positive = [](S v) { return v > S(0) && math::isfinite(v); };
   auto non_negative = [](S v) { return v >= S(0) && math::isfinite(v); };
   if (!positive(kx)) return {"kx", "> 0 and finite (k1)"};

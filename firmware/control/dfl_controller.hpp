@@ -41,7 +41,7 @@
 // vx used in the division [m/s]. dfl_output_error() exposes (e, e', e'').
 #pragma once
 
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "control/controller_model.hpp"
 #include "control/tracking_controller.hpp"
 #include "math/rotation.hpp"
@@ -67,7 +67,7 @@ struct DflGains {
   /// Floor on |vx| in the division of the law [m/s], > 0.
   S vx_min = S(0.05);
 
-  ConfigError check() const;
+  config::ConfigError check() const;
 
   template <class T>
   DflGains<T> cast() const {
@@ -94,7 +94,7 @@ bool is_positive_diagonal(const math::Mat2<S>& m) {
 }
 
 template <class S>
-ConfigError DflGains<S>::check() const {
+config::ConfigError DflGains<S>::check() const {
   if (!is_positive_diagonal(Kp)) return {"Kp", "a diagonal 2x2 matrix with finite entries > 0"};
   if (!is_positive_diagonal(Kv)) return {"Kv", "a diagonal 2x2 matrix with finite entries > 0"};
   if (!is_positive_diagonal(Ka)) return {"Ka", "a diagonal 2x2 matrix with finite entries > 0"};

@@ -14,7 +14,7 @@
 
 #include <cstdint>
 
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "control/controller_model.hpp"
 #include "control/tracking_controller.hpp"
 #include "math/rotation.hpp"
@@ -39,7 +39,7 @@ struct IolGains {
   S det_min = S(1e-9);
   PointKinematics kinematics = PointKinematics::kPaper;
 
-  ConfigError check() const;
+  config::ConfigError check() const;
 
   template <class T>
   IolGains<T> cast() const {
@@ -65,7 +65,7 @@ bool is_symmetric_positive_definite(const Eigen::Matrix<S, 3, 3>& m) {
 }
 
 template <class S>
-ConfigError IolGains<S>::check() const {
+config::ConfigError IolGains<S>::check() const {
   if (!is_symmetric_positive_definite(Kp)) return {"Kp", "a symmetric positive definite 3x3 matrix"};
   if (!is_symmetric_positive_definite(K0)) return {"K0", "a symmetric positive definite 2x2 matrix"};
   if (!(k11 > S(0))) return {"k11", "> 0"};

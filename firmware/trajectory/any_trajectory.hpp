@@ -3,7 +3,7 @@
 // and the spline's 63 segments; roughly 26 kB for double, 13 kB for float.
 #pragma once
 
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "trajectory/circle_trajectory.hpp"
 #include "trajectory/polynomial_trajectory.hpp"
 #include "trajectory/reference_sample.hpp"

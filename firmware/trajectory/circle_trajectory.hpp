@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "math/rotation.hpp"
 #include "math/scalar_math.hpp"
 #include "trajectory/heading.hpp"
@@ -16,7 +16,7 @@
 
 namespace skid::trajectory {
 
-using control::ConfigError;
+using config::ConfigError;
 
 enum class CircleHeading : std::uint8_t {
   kAsWritten = 0,  ///< theta_r = Wr t, as paper 4.1 writes it

@@ -12,7 +12,7 @@
 #include <array>
 #include <cstddef>
 
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "math/rotation.hpp"
 #include "math/scalar_math.hpp"
 #include "trajectory/heading.hpp"
@@ -20,7 +20,7 @@
 
 namespace skid::trajectory {
 
-using control::ConfigError;
+using config::ConfigError;
 
 inline constexpr int kMaxPolynomialDegree = 7;
 inline constexpr int kPolynomialCoefficients = kMaxPolynomialDegree + 1;

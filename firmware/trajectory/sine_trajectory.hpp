@@ -7,7 +7,7 @@
 // which makes it continuous for every t without a table.
 #pragma once
 
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "math/rotation.hpp"
 #include "math/scalar_math.hpp"
 #include "trajectory/heading.hpp"
@@ -15,7 +15,7 @@
 
 namespace skid::trajectory {
 
-using control::ConfigError;
+using config::ConfigError;
 
 template <class S>
 struct SineConfig {

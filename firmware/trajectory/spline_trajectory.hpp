@@ -16,7 +16,7 @@
 #include <array>
 #include <cstddef>
 
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "math/rotation.hpp"
 #include "math/scalar_math.hpp"
 #include "trajectory/heading.hpp"
@@ -24,7 +24,7 @@
 
 namespace skid::trajectory {
 
-using control::ConfigError;
+using config::ConfigError;
 
 inline constexpr int kMaxWaypoints = 64;
 inline constexpr int kSplineHeadingCellsPerSegment = 16;

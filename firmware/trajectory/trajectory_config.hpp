@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "trajectory/circle_trajectory.hpp"
 #include "trajectory/polynomial_trajectory.hpp"
 #include "trajectory/sine_trajectory.hpp"

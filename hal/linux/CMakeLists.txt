@@ -4,6 +4,6 @@ add_library(skid_hal_linux STATIC
   posix_clock.cpp
   realtime.cpp
   socketcan_bus.cpp)
-target_link_libraries(skid_hal_linux PUBLIC skid_hal_iface PRIVATE skid_warnings)
+target_link_libraries(skid_hal_linux PUBLIC skid_hal_iface skid_config PRIVATE skid_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(skid_hal_linux PUBLIC Threads::Threads)

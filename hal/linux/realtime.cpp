@@ -31,7 +31,7 @@ __attribute__((noinline)) void prefault_stack(std::size_t bytes) {
 
 }  // namespace
 
-control::ConfigError RealtimeConfig::check() const {
+config::ConfigError RealtimeConfig::check() const {
   if (fifo_priority != 0 && (fifo_priority < sched_get_priority_min(SCHED_FIFO) ||
                              fifo_priority > sched_get_priority_max(SCHED_FIFO)))
     return {"fifo_priority", "0 (leave the policy) or 1..99 (SCHED_FIFO)"};
@@ -44,7 +44,7 @@ control::ConfigError RealtimeConfig::check() const {
 }
 
 std::string apply_realtime(const RealtimeConfig& config) {
-  if (const control::ConfigError e = config.check(); !e.ok())
+  if (const config::ConfigError e = config.check(); !e.ok())
     return std::string("real-time configuration: ") + e.field + ": allowed " + e.allowed;
 
   if (config.lock_memory) {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "firmware/control/config_check.hpp"
+#include "config/config_error.hpp"
 
 namespace skid::hal {
 
@@ -18,7 +18,7 @@ struct RealtimeConfig {
   std::vector<int> cpus;          ///< CPU affinity of the calling thread; empty leaves it
 
   /// Names the offending field and its allowed range (SCHED_FIFO priorities are 1..99 on Linux).
-  control::ConfigError check() const;
+  config::ConfigError check() const;
 };
 
 /// Applies the configuration; returns an empty string on success, else what failed and what is

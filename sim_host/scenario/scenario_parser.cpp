@@ -32,7 +32,7 @@ Eigen::Matrix<double, N, N> matrix(const MapReader& m, const char* key, const Ei
   return out;
 }
 
-void raise(const std::string& section, const control::ConfigError& e) {
+void raise(const std::string& section, const config::ConfigError& e) {
   if (e.ok()) return;
   throw ScenarioError(section + "." + e.field + ": must be " + e.allowed);
 }
@@ -125,7 +125,7 @@ void parse_backstepping(const MapReader& m, control::BacksteppingGains<double>& 
   g.fr_max = m.number("fr_max", g.fr_max, Range::any());
   g.mu_min = m.number("mu_min", g.mu_min, Range::any());
   g.mu_max = m.number("mu_max", g.mu_max, Range::any());
-  control::ConfigError e = g.check();
+  config::ConfigError e = g.check();
   if (!e.ok()) {
     // Report in the file's names (k1..k7) where the field has one.
     static const char* const kNames[][2] = {{"kx", "k1"}, {"ky", "k2"}, {"kth", "k3"}, {"kv", "k4"},

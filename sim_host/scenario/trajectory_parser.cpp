@@ -80,7 +80,7 @@ void parse_trajectory(const MapReader& top, double duration_s, trajectory::Traje
   }
   // Build it once: the spline's speed and turn-rate checks need the built curve.
   auto probe = std::make_unique<trajectory::AnyTrajectory<double>>();
-  const control::ConfigError e = probe->init(c);
+  const config::ConfigError e = probe->init(c);
   if (!e.ok()) throw ScenarioError(path + "." + e.field + ": must be " + e.allowed);
 }
 

@@ -141,7 +141,7 @@ int run(int argc, char** argv) {
   if (heartbeat_timeout_ms > 0) layout.heartbeat_timeout_ms = static_cast<std::uint16_t>(heartbeat_timeout_ms);
   app::ControlNodeConfig config = sim::control_node_config(sc, layout);
   if (max_missing > 0) config.max_missing_cycles = static_cast<std::uint32_t>(max_missing);
-  if (const control::ConfigError e = config.check(); !e.ok()) {
+  if (const config::ConfigError e = config.check(); !e.ok()) {
     std::fprintf(stderr, "skid-fw: invalid configuration: %s must be %s\n", e.field, e.allowed);
     return 2;
   }
@@ -168,7 +168,7 @@ int run(int argc, char** argv) {
     rc.fifo_priority = rt_priority;
     if (cpu >= 0) rc.cpus = {cpu};
     rc.lock_memory = rt_priority > 0;
-    if (const control::ConfigError e = rc.check(); !e.ok()) return usage_error(std::string(e.field) + " must be " + e.allowed);
+    if (const config::ConfigError e = rc.check(); !e.ok()) return usage_error(std::string(e.field) + " must be " + e.allowed);
     const std::string err = hal::apply_realtime(rc);
     if (!err.empty()) {
       std::fprintf(stderr, "skid-fw: real-time set-up failed: %s\n", err.c_str());

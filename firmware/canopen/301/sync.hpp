@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "canopen/frame_sink.hpp"
-#include "control/config_check.hpp"
+#include "config/config_error.hpp"
 #include "hal/can_frame.hpp"
 
 namespace skid::canopen {
@@ -26,7 +26,7 @@ struct SyncConfig {
   std::uint32_t period_us = 2000;    ///< 0x1006
   std::uint8_t counter_overflow = 0; ///< 0x1019: 0 (no counter) or 2..240
 
-  control::ConfigError check() const;
+  config::ConfigError check() const;
 };
 
 class SyncProducer {

@@ -230,7 +230,7 @@ TEST(SplineTrajectory, RejectsBadWaypointsNamingTheField) {
   for (int i = 0; i < kMaxWaypoints; ++i) CHECK_TRUE(many.push_back(i, i, 0.0));
   CHECK_TRUE(s.init(many).ok());
   CHECK_FALSE(many.push_back(kMaxWaypoints, kMaxWaypoints, 0.0));
-  const skid::control::ConfigError e = s.init(many);
+  const skid::config::ConfigError e = s.init(many);
   STRCMP_EQUAL("waypoints", e.field);
   STRCMP_EQUAL("2 to 64 waypoints (kMaxWaypoints)", e.allowed);
   LONGS_EQUAL(0, s.waypoint_count());
@@ -258,7 +258,7 @@ TEST(SplineTrajectory, RejectsZeroSpeedNamingTheSegment) {
   stop.push_back(1.0, 1.0, 0.0);
   stop.push_back(2.0, 1.0, 0.0);
   stop.push_back(3.0, 2.0, 0.0);
-  const skid::control::ConfigError e = s.init(stop);
+  const skid::config::ConfigError e = s.init(stop);
   CHECK_FALSE(e.ok());
   CHECK_TRUE(std::string(e.field) == "waypoints[1]" || std::string(e.field) == "waypoints[2]");
   CHECK_TRUE(s.failure_time_s() >= 1.0 && s.failure_time_s() <= 3.0);
@@ -277,6 +277,6 @@ TEST(SplineTrajectory, RejectsTooFastTurn) {
   cfg.end_velocity_given = true;
   cfg.end_velocity_mps << 0.0, -5.0;
   SplineTrajectory<double> s;
-  const skid::control::ConfigError e = s.init(cfg);
+  const skid::config::ConfigError e = s.init(cfg);
   STRCMP_EQUAL("waypoints[0]", e.field);
 }

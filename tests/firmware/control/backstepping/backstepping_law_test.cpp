@@ -13,7 +13,7 @@ namespace {
 
 using skid::control::BacksteppingController;
 using skid::control::BacksteppingGains;
-using skid::control::ConfigError;
+using skid::config::ConfigError;
 using skid::control::ControllerKind;
 using skid::control::ControllerModel;
 using skid::control::ControlOutput;

@@ -8,7 +8,7 @@
 
 namespace {
 
-using skid::control::ConfigError;
+using skid::config::ConfigError;
 using skid::control::ControllerModel;
 using skid::control::ControlOutput;
 using skid::control::ControlStatus;

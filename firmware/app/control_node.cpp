@@ -96,10 +96,9 @@ void ControlNode::start(std::uint64_t now_us) {
   heartbeat_.clear_nodes();
   emcy_.reset();
   theta_.reset();
-  if (!config_.check().ok()) {
-    phase_ = NodePhase::kStartup;
-    const config::ConfigError e = config_.check();
-    fail("invalid configuration: ", 0, 0, e.field);
+  if (const config::ConfigError e = config_.check(); !e.ok()) {
+    phase_ = NodePhase::kStartup;  // active, so that fail() stops the outputs
+    fail("invalid configuration", 0, 0, e.field, e.allowed);
     return;
   }
   phase_ = NodePhase::kStartup;
@@ -297,13 +296,15 @@ void ControlNode::finish_run() {
   phase_ = NodePhase::kFinished;
 }
 
-void ControlNode::fail(const char* what, std::uint8_t node, std::uint32_t code, const char* detail) {
+void ControlNode::fail(const char* what, std::uint8_t node, std::uint32_t code, const char* detail,
+                       const char* allowed) {
   if (!active()) return;
   Text t(reason_, kReasonCapacity);
   t.str(what);
   if (node != 0) t.str(" (node ").dec(node).str(")");
   if (code != 0) t.str(" code ").hex(code, code > 0xFFFFu ? 8 : 4);
   if (detail != nullptr) t.str(": ").str(detail);
+  if (allowed != nullptr) t.str(" must be ").str(allowed);
   if (running_) t.str(" at cycle ").dec(sync_number_ - k0_sync_);
   if (startup_.failed()) {
     const canopen::StartupError& e = startup_.error();

@@ -130,7 +130,9 @@ class ControlNode {
   void send_sync(std::uint64_t now_us);
   void run_cycle(std::uint64_t now_us);
   void finish_run();
-  void fail(const char* what, std::uint8_t node, std::uint32_t code, const char* detail);
+  /// Ends the run: "what (node N) code 0x..: detail must be allowed at cycle k", the parts that are given.
+  void fail(const char* what, std::uint8_t node, std::uint32_t code, const char* detail,
+            const char* allowed = nullptr);
   void stop_outputs(bool quick_stop);
   void send_zero_targets();
 

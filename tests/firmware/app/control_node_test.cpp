@@ -309,3 +309,16 @@ TEST(ControlNode, ConfigCheckNamesTheField) {
   cfg.max_missing_cycles = 0;
   STRCMP_EQUAL("max_missing_cycles", cfg.check().field);
 }
+
+TEST(ControlNode, StartWithAnInvalidConfigurationFailsNamingTheFieldAndTheRange) {
+  cfg.max_missing_cycles = 0;
+  make();
+  node->start(now);
+  CHECK(node->phase() == app::NodePhase::kFailed);
+  STRCMP_EQUAL("invalid configuration: max_missing_cycles must be >= 1", node->reason());
+  // No start-up frame (NMT reset) went out; only the stop: zero targets, quick stop to each drive, NMT stop.
+  CHECK_EQUAL(1u, count_id(0x000));  // the NMT stop only
+  CHECK(sink.frames.at(0) == frame(0x200, {0, 0, 0, 0, 0, 0, 0, 0}));
+  CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
+  CHECK_EQUAL(6u, sink.frames.size());
+}

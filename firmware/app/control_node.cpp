@@ -1,5 +1,6 @@
 #include "app/control_node.hpp"
 
+#include "canopen/301/cob_id.hpp"
 #include "canopen/301/nmt.hpp"
 #include "model/vehicle_state.hpp"
 
@@ -127,7 +128,7 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
 
   if (emcy_.on_frame(frame, now_us)) {
     ++counters_.emcy;
-    const std::uint8_t node = static_cast<std::uint8_t>(frame.identifier() - 0x080u);
+    const std::uint8_t node = canopen::node_of(frame.identifier());
     const canopen::EmcyRecord* r = emcy_.record(node);
     if (r != nullptr && r->error_active()) fail("EMCY", node, r->last.error_code, nullptr);
     return;

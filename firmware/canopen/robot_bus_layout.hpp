@@ -19,6 +19,7 @@
 
 #include <cstdint>
 
+#include "canopen/301/cob_id.hpp"
 #include "canopen/301/pdo.hpp"
 #include "config/config_error.hpp"
 #include "hal/can_frame.hpp"
@@ -57,9 +58,9 @@ enum class PositionSchedule : std::uint8_t {
 struct RobotBusLayout {
   std::uint8_t drive_node[kWheelCount] = {1, 2, 3, 4};
   std::uint8_t localization_node = 16;
-  std::uint32_t sync_cob_id = 0x080;
-  std::uint8_t sync_counter_overflow = 240;  ///< 0x1019
-  std::uint32_t target_cob_id = 0x200;       ///< the shared torque-target RPDO
+  std::uint32_t sync_cob_id = function_code::kSync;
+  std::uint8_t sync_counter_overflow = 240;              ///< 0x1019
+  std::uint32_t target_cob_id = function_code::kRpdo1;  ///< the shared torque-target RPDO (0x200)
   std::uint8_t actuation_delay_periods = 0;  ///< 0: targets event-driven (255); 1: synchronous (1)
   PositionSchedule position_schedule = PositionSchedule::kStaggered;
   std::uint16_t heartbeat_producer_ms = 100;  ///< 0x1017 of every node
@@ -74,11 +75,12 @@ struct RobotBusLayout {
   std::uint8_t position_sync_start(int wheel) const {
     return position_schedule == PositionSchedule::kStaggered ? static_cast<std::uint8_t>(wheel + 1) : 0;
   }
-  std::uint32_t controlword_cob_id(int wheel) const { return 0x200u + drive_node[wheel]; }
-  std::uint32_t drive_tpdo1_cob_id(int wheel) const { return 0x180u + drive_node[wheel]; }
-  std::uint32_t drive_tpdo2_cob_id(int wheel) const { return 0x280u + drive_node[wheel]; }
-  std::uint32_t localization_tpdo1_cob_id() const { return 0x180u + localization_node; }
-  std::uint32_t localization_tpdo2_cob_id() const { return 0x280u + localization_node; }
+  // The pre-defined connection set (CiA 301): RPDO1 of each drive, TPDO1 and TPDO2 of every node.
+  std::uint32_t controlword_cob_id(int wheel) const { return default_rpdo_cob_id(1, drive_node[wheel]); }
+  std::uint32_t drive_tpdo1_cob_id(int wheel) const { return default_tpdo_cob_id(1, drive_node[wheel]); }
+  std::uint32_t drive_tpdo2_cob_id(int wheel) const { return default_tpdo_cob_id(2, drive_node[wheel]); }
+  std::uint32_t localization_tpdo1_cob_id() const { return default_tpdo_cob_id(1, localization_node); }
+  std::uint32_t localization_tpdo2_cob_id() const { return default_tpdo_cob_id(2, localization_node); }
   /// Wheel index 0..3 of a drive node ID, -1 if none.
   int wheel_of_node(std::uint8_t node) const;
 };

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "canopen/301/cob_id.hpp"
 #include "canopen/301/emcy.hpp"
 #include "canopen/robot_bus_layout.hpp"
 
@@ -17,7 +18,7 @@ DriveEmulator::DriveEmulator(std::uint8_t node, double rated_torque_nm) : Canope
 
 void DriveEmulator::build_dictionary(std::vector<canopen::OdEntry>& e) {
   const std::uint32_t rated_mnm = static_cast<std::uint32_t>(std::llround(rated_nm_ * 1000.0));
-  e.push_back({0x1017, 0, 2, OdAccess::kReadWrite, false, 0});
+  e.push_back({od::kHeartbeatProducer, 0, 2, OdAccess::kReadWrite, false, 0});
   e.push_back({od::kControlword, 0, 2, OdAccess::kReadWrite, true, 0});
   e.push_back({od::kStatusword, 0, 2, OdAccess::kReadOnly, true, 0});
   e.push_back({od::kModesOfOperation, 0, 1, OdAccess::kReadWrite, false, 0});
@@ -29,8 +30,8 @@ void DriveEmulator::build_dictionary(std::vector<canopen::OdEntry>& e) {
   e.push_back({od::kRatedTorque, 0, 4, OdAccess::kReadOnly, false, rated_mnm});
   e.push_back({od::kTorqueActual, 0, 2, OdAccess::kReadOnly, true, 0});
   for (int n = 1; n <= kPdos; ++n) {
-    add_pdo_entries(e, false, n, 0x200u + node());
-    add_pdo_entries(e, true, n, (n == 1 ? 0x180u : 0x280u) + node());
+    add_pdo_entries(e, false, n, canopen::default_rpdo_cob_id(n, node()));
+    add_pdo_entries(e, true, n, canopen::default_tpdo_cob_id(n, node()));
   }
 }
 

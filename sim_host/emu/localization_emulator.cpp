@@ -1,5 +1,6 @@
 #include "emu/localization_emulator.hpp"
 
+#include "canopen/301/cob_id.hpp"
 #include "canopen/robot_bus_layout.hpp"
 
 namespace skid::emu {
@@ -11,11 +12,11 @@ namespace scale = canopen::scale;
 LocalizationEmulator::LocalizationEmulator(std::uint8_t node) : CanopenSlave(node) { reset_dictionary(); }
 
 void LocalizationEmulator::build_dictionary(std::vector<canopen::OdEntry>& e) {
-  e.push_back({0x1017, 0, 2, OdAccess::kReadWrite, false, 0});
+  e.push_back({od::kHeartbeatProducer, 0, 2, OdAccess::kReadWrite, false, 0});
   for (std::uint8_t s = 1; s <= 2; ++s) e.push_back({od::kLocalizationPose, s, 4, OdAccess::kReadOnly, true, 0});
   for (std::uint8_t s = 1; s <= 4; ++s) e.push_back({od::kLocalizationTwist, s, 2, OdAccess::kReadOnly, true, 0});
-  add_pdo_entries(e, true, 1, 0x180u + node());
-  add_pdo_entries(e, true, 2, 0x280u + node());
+  add_pdo_entries(e, true, 1, canopen::default_tpdo_cob_id(1, node()));
+  add_pdo_entries(e, true, 2, canopen::default_tpdo_cob_id(2, node()));
 }
 
 void LocalizationEmulator::set_state(const model::StateVector<double>& x) {

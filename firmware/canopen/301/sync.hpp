@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "canopen/301/cob_id.hpp"
 #include "canopen/frame_sink.hpp"
 #include "config/config_error.hpp"
 #include "hal/can_frame.hpp"
@@ -22,9 +23,9 @@ hal::CanFrame encode_sync(std::uint32_t cob_id, std::uint8_t counter);
 bool decode_sync(const hal::CanFrame& frame, std::uint32_t cob_id, SyncMessage& out);
 
 struct SyncConfig {
-  std::uint32_t cob_id = 0x080;      ///< 0x1005 (11-bit)
-  std::uint32_t period_us = 2000;    ///< 0x1006
-  std::uint8_t counter_overflow = 0; ///< 0x1019: 0 (no counter) or 2..240
+  std::uint32_t cob_id = function_code::kSync;  ///< 0x1005 (11-bit)
+  std::uint32_t period_us = 2000;               ///< 0x1006
+  std::uint8_t counter_overflow = 0;            ///< 0x1019: 0 (no counter) or 2..240
 
   config::ConfigError check() const;
 };

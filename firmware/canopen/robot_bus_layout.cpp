@@ -3,6 +3,7 @@
 #include <initializer_list>
 
 #include "canopen/301/cob_id.hpp"
+#include "canopen/301/sync.hpp"
 #include "canopen/bus_load.hpp"
 
 namespace skid::canopen {
@@ -16,7 +17,8 @@ config::ConfigError RobotBusLayout::check() const {
   }
   if (!is_valid_node_id(localization_node)) return {"localization_node", "1..127"};
   if (sync_cob_id == 0 || sync_cob_id > 0x7FF) return {"sync_cob_id", "0x001..0x7FF"};
-  if (sync_counter_overflow == 1 || sync_counter_overflow > 240) return {"sync_counter_overflow", "0 or 2..240"};
+  if (!is_valid_sync_counter_overflow(sync_counter_overflow))
+    return {"sync_counter_overflow", kSyncCounterOverflowAllowed};
   if (position_schedule == PositionSchedule::kStaggered && sync_counter_overflow % 4 != 0)
     return {"sync_counter_overflow", "a multiple of 4 (staggered position frames)"};
   if (target_cob_id == 0 || target_cob_id > 0x7FF) return {"target_cob_id", "0x001..0x7FF"};

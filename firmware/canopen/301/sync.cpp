@@ -18,7 +18,7 @@ bool decode_sync(const hal::CanFrame& frame, std::uint32_t cob_id, SyncMessage& 
 config::ConfigError SyncConfig::check() const {
   if (cob_id > 0x7FFu) return {"cob_id", "0x001..0x7FF (11-bit)"};
   if (period_us == 0) return {"period_us", "> 0"};
-  if (counter_overflow == 1 || counter_overflow > 240) return {"counter_overflow", "0 or 2..240"};
+  if (!is_valid_sync_counter_overflow(counter_overflow)) return {"counter_overflow", kSyncCounterOverflowAllowed};
   return {};
 }
 

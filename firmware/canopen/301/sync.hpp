@@ -22,6 +22,10 @@ hal::CanFrame encode_sync(std::uint32_t cob_id, std::uint8_t counter);
 /// False unless the identifier is cob_id and DLC is 0 or 1 (counter 0 on the wire is rejected).
 bool decode_sync(const hal::CanFrame& frame, std::uint32_t cob_id, SyncMessage& out);
 
+/// The synchronous counter overflow value 0x1019 (CiA 301): 0 (SYNC without counter) or 2..240.
+constexpr bool is_valid_sync_counter_overflow(std::uint32_t v) { return v == 0 || (v >= 2 && v <= 240); }
+inline constexpr const char* kSyncCounterOverflowAllowed = "0 or 2..240";
+
 struct SyncConfig {
   std::uint32_t cob_id = function_code::kSync;  ///< 0x1005 (11-bit)
   std::uint32_t period_us = 2000;               ///< 0x1006

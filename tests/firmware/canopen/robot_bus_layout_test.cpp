@@ -1,6 +1,7 @@
 // The robot's bus layout: scalings (round to nearest, saturation), frames, theta unwrapping, bus load.
 #include <cstdint>
 
+#include "canopen/301/sync.hpp"
 #include "canopen/bus_load.hpp"
 #include "canopen/robot_bus_layout.hpp"
 
@@ -19,6 +20,24 @@ TEST(Layout, DefaultsAreValid) {
   CHECK_EQUAL(1, l.target_transmission_type());
   l.drive_node[3] = 16;
   STRCMP_EQUAL("localization_node", l.check().field);
+}
+
+TEST(Layout, SyncCounterOverflowFollowsTheSyncProducersRule) {
+  // 0x1019 per CiA 301: 0 (no counter) or 2..240; the staggered position frames need a multiple of 4
+  // on top. Every byte value, against the SYNC producer's own check.
+  RobotBusLayout l;
+  SyncConfig sync;
+  for (int v = 0; v <= 255; ++v) {
+    l.sync_counter_overflow = static_cast<std::uint8_t>(v);
+    sync.counter_overflow = static_cast<std::uint8_t>(v);
+    const bool cia301 = v == 0 || (v >= 2 && v <= 240);
+    CHECK_EQUAL(cia301, sync.check().ok());
+    l.position_schedule = PositionSchedule::kEveryCycle;
+    CHECK_EQUAL(cia301, l.check().ok());
+    l.position_schedule = PositionSchedule::kStaggered;
+    CHECK_EQUAL(cia301 && v % 4 == 0, l.check().ok());
+    if (!cia301) STRCMP_EQUAL("0 or 2..240", l.check().allowed);
+  }
 }
 
 TEST(Layout, RoundToNearestAndSaturation) {

@@ -288,7 +288,7 @@ void ControlNode::stop_outputs(bool quick_stop) {
   send_zero_targets();
   const canopen::Cia402Command c = quick_stop ? canopen::Cia402Command::kQuickStop : canopen::Cia402Command::kDisableVoltage;
   for (int w = 0; w < canopen::kWheelCount; ++w)
-    sink_.send(canopen::encode_controlword(layout, w, canopen::encode_controlword(c)));
+    sink_.send(canopen::encode_controlword_rpdo(layout, w, canopen::controlword_of(c)));
   sink_.send(canopen::encode_nmt(canopen::NmtCommand::kStop, 0));
 }
 

@@ -191,12 +191,12 @@ bool decode_torque_targets_raw(const RobotBusLayout& layout, const hal::CanFrame
   return true;
 }
 
-hal::CanFrame encode_controlword(const RobotBusLayout& layout, int wheel, std::uint16_t cw) {
+hal::CanFrame encode_controlword_rpdo(const RobotBusLayout& layout, int wheel, std::uint16_t cw) {
   const std::uint64_t v[1] = {cw};
   return encode(controlword_rpdo_mapping(), layout.controlword_cob_id(wheel), v);
 }
 
-bool decode_controlword(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, std::uint16_t& cw) {
+bool decode_controlword_rpdo(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, std::uint16_t& cw) {
   if (frame.is_extended() || frame.is_remote()) return false;
   const std::uint32_t id = frame.identifier();
   if (function_of(id) != function_code::kRpdo1) return false;

@@ -153,9 +153,11 @@ hal::CanFrame encode_torque_targets_raw(const RobotBusLayout& layout, const std:
 bool decode_torque_targets_raw(const RobotBusLayout& layout, const hal::CanFrame& frame,
                                std::int16_t permille[kWheelCount]);
 
-hal::CanFrame encode_controlword(const RobotBusLayout& layout, int wheel, std::uint16_t cw);
-/// wheel is set to the addressed wheel.
-bool decode_controlword(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, std::uint16_t& cw);
+/// Master: the RPDO1 frame (COB-ID 0x200 + node, DLC 2) that carries controlword cw to drive `wheel`
+/// (the value of a CiA 402 command: canopen::controlword_of, 402/cia402.hpp).
+hal::CanFrame encode_controlword_rpdo(const RobotBusLayout& layout, int wheel, std::uint16_t cw);
+/// The controlword in a drive's RPDO1 frame; wheel is set to the addressed wheel.
+bool decode_controlword_rpdo(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, std::uint16_t& cw);
 
 struct DriveFeedback {
   std::uint16_t statusword = 0;

@@ -212,7 +212,7 @@ void StartupSequencer::on_frame(const hal::CanFrame& frame, std::uint64_t now_us
       if (!decode_drive_feedback(config_.layout, frame, rated_torque_nm_, wheel, fb)) return;
       std::uint16_t cw = 0;
       if (progress_.phase == StartupPhase::kEnableDrives && drive_[wheel].on_statusword(fb.statusword, now_us, cw))
-        sink.send(encode_controlword(config_.layout, wheel, cw));
+        sink.send(encode_controlword_rpdo(config_.layout, wheel, cw));
       if (progress_.phase == StartupPhase::kOperational) {
         drive_[wheel].on_statusword(fb.statusword, now_us, cw);  // state tracking only
         return;

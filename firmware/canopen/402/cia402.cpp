@@ -55,7 +55,7 @@ Cia402State decode_statusword(std::uint16_t sw) {
   return Cia402State::kUnknown;
 }
 
-std::uint16_t encode_controlword(Cia402Command c) {
+std::uint16_t controlword_of(Cia402Command c) {
   switch (c) {
     case Cia402Command::kShutdown: return 0x0006;
     case Cia402Command::kSwitchOn: return 0x0007;
@@ -69,7 +69,7 @@ std::uint16_t encode_controlword(Cia402Command c) {
   return 0x0000;
 }
 
-Cia402Command decode_controlword(std::uint16_t cw, std::uint16_t previous_cw) {
+Cia402Command command_of(std::uint16_t cw, std::uint16_t previous_cw) {
   if ((cw & controlword::kFaultReset) != 0)
     return (previous_cw & controlword::kFaultReset) == 0 ? Cia402Command::kFaultReset : Cia402Command::kNone;
   if ((cw & 0x0002) == 0x0000) return Cia402Command::kDisableVoltage;  // 0xxx xx0x
@@ -130,7 +130,7 @@ void Cia402Device::power_up_complete() {
 }
 
 Cia402Transition Cia402Device::on_controlword(std::uint16_t cw) {
-  const Cia402Command c = decode_controlword(cw, last_cw_);
+  const Cia402Command c = command_of(cw, last_cw_);
   last_cw_ = cw;
   Cia402Transition t = cia402_transition(state_, c);
   if (t.number == 16 && !config_.quick_stop_stays_active) return stay(state_);
@@ -227,7 +227,7 @@ bool Cia402Master::on_statusword(std::uint16_t sw, std::uint64_t now_us, std::ui
   state_ = decode_statusword(sw);
   const Cia402Command c = next_command(state_, goal_);
   if (c == Cia402Command::kNone) return false;
-  std::uint16_t want = encode_controlword(c);
+  std::uint16_t want = controlword_of(c);
   const bool retry_due = now_us - last_send_us_ >= retry_us_;
   if (c == Cia402Command::kFaultReset && sent_any_ && (last_cw_ & controlword::kFaultReset) != 0) {
     // Bit 7 is still high from the last reset: a new reset needs it low first.

@@ -73,11 +73,11 @@ StatuswordPattern statusword_pattern(Cia402State s);
 Cia402State decode_statusword(std::uint16_t sw);
 
 /// The controlword of a command (bits 7, 3..0; kNone gives 0x0000, as disable voltage).
-std::uint16_t encode_controlword(Cia402Command c);
+std::uint16_t controlword_of(Cia402Command c);
 
 /// The command a controlword carries, given the previous controlword (for the bit-7 edge).
 /// 0x07 decodes as kSwitchOn (its other name, disable operation, gives the same transitions).
-Cia402Command decode_controlword(std::uint16_t cw, std::uint16_t previous_cw);
+Cia402Command command_of(std::uint16_t cw, std::uint16_t previous_cw);
 
 struct Cia402Transition {
   Cia402State next;

@@ -63,21 +63,21 @@ TEST(Cia402, StatuswordPatterns) {
 }
 
 TEST(Cia402, ControlwordCodings) {
-  CHECK_EQUAL(0x06, encode_controlword(C::kShutdown));
-  CHECK_EQUAL(0x07, encode_controlword(C::kSwitchOn));
-  CHECK_EQUAL(0x0F, encode_controlword(C::kEnableOperation));
-  CHECK_EQUAL(0x00, encode_controlword(C::kDisableVoltage));
-  CHECK_EQUAL(0x02, encode_controlword(C::kQuickStop));
-  CHECK_EQUAL(0x07, encode_controlword(C::kDisableOperation));
-  CHECK_EQUAL(0x80, encode_controlword(C::kFaultReset));
-  CHECK(decode_controlword(0x06, 0) == C::kShutdown);
-  CHECK(decode_controlword(0x0E, 0) == C::kShutdown);  // bit 3 is x for shutdown
-  CHECK(decode_controlword(0x07, 0) == C::kSwitchOn);
-  CHECK(decode_controlword(0x0F, 0) == C::kEnableOperation);
-  CHECK(decode_controlword(0x0D, 0) == C::kDisableVoltage);
-  CHECK(decode_controlword(0x0B, 0) == C::kQuickStop);
-  CHECK(decode_controlword(0x80, 0x00) == C::kFaultReset);
-  CHECK(decode_controlword(0x80, 0x80) == C::kNone);  // no rising edge
+  CHECK_EQUAL(0x06, controlword_of(C::kShutdown));
+  CHECK_EQUAL(0x07, controlword_of(C::kSwitchOn));
+  CHECK_EQUAL(0x0F, controlword_of(C::kEnableOperation));
+  CHECK_EQUAL(0x00, controlword_of(C::kDisableVoltage));
+  CHECK_EQUAL(0x02, controlword_of(C::kQuickStop));
+  CHECK_EQUAL(0x07, controlword_of(C::kDisableOperation));
+  CHECK_EQUAL(0x80, controlword_of(C::kFaultReset));
+  CHECK(command_of(0x06, 0) == C::kShutdown);
+  CHECK(command_of(0x0E, 0) == C::kShutdown);  // bit 3 is x for shutdown
+  CHECK(command_of(0x07, 0) == C::kSwitchOn);
+  CHECK(command_of(0x0F, 0) == C::kEnableOperation);
+  CHECK(command_of(0x0D, 0) == C::kDisableVoltage);
+  CHECK(command_of(0x0B, 0) == C::kQuickStop);
+  CHECK(command_of(0x80, 0x00) == C::kFaultReset);
+  CHECK(command_of(0x80, 0x80) == C::kNone);  // no rising edge
 }
 
 TEST(Cia402, DeviceAutomaticTransitionsAndFaultPath) {

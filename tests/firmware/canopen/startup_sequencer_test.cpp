@@ -155,7 +155,7 @@ TEST_GROUP(Startup) {
       if (drive[w].responsive) drive[w].server.on_frame(f, bus);
       int wheel = -1;
       std::uint16_t cw = 0;
-      if (drive[w].nmt == NmtState::kOperational && decode_controlword(layout, f, wheel, cw) && wheel == w)
+      if (drive[w].nmt == NmtState::kOperational && decode_controlword_rpdo(layout, f, wheel, cw) && wheel == w)
         drive[w].dev.on_controlword(cw);
     }
     loc_server.on_frame(f, bus);

@@ -145,12 +145,6 @@ double ThetaUnwrapper::update(std::int16_t bam) {
   return theta_rad();
 }
 
-void ThetaUnwrapper::reset_to(double theta_rad) {
-  turns_raw_ = quantize(theta_rad, scale::kThetaRad, -(1LL << 60), 1LL << 60, nullptr);
-  last_ = static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<std::uint64_t>(turns_raw_) & 0xFFFFu));
-  started_ = true;
-}
-
 // ---- frames -----------------------------------------------------------------------------------
 
 namespace {

@@ -134,8 +134,6 @@ class ThetaUnwrapper {
  public:
   void reset() { started_ = false; }
   double update(std::int16_t bam);
-  /// Sets the branch so that the next sample near theta_rad continues from it.
-  void reset_to(double theta_rad);
   double theta_rad() const { return static_cast<double>(turns_raw_) * scale::kThetaRad; }
 
  private:

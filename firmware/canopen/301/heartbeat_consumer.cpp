@@ -111,10 +111,6 @@ bool HeartbeatConsumerBase::boot_up_seen(std::uint8_t node) const {
   return s != nullptr && s->boot_up_seen;
 }
 
-void HeartbeatConsumerBase::clear_boot_up(std::uint8_t node) {
-  if (HeartbeatNodeStatus* s = find(node)) s->boot_up_seen = false;
-}
-
 bool HeartbeatConsumerBase::all_booted() const {
   for (std::size_t i = 0; i < count_; ++i)
     if (!nodes_[i].boot_up_seen) return false;

@@ -36,7 +36,7 @@ struct HeartbeatNodeStatus {
   NmtState state = NmtState::kUnknown;
   std::uint64_t last_us = 0;
   bool seen = false;          ///< a heartbeat or boot-up was received (monitoring active)
-  bool boot_up_seen = false;  ///< a boot-up was received since the last clear_boot_up()
+  bool boot_up_seen = false;  ///< a boot-up was received since add_node() or reset()
   bool timed_out = false;
 };
 
@@ -60,8 +60,7 @@ class HeartbeatConsumerBase {
   NmtState state(std::uint8_t node) const;
   bool timed_out(std::uint8_t node) const;
   bool boot_up_seen(std::uint8_t node) const;
-  void clear_boot_up(std::uint8_t node);
-  /// True when every node has sent a boot-up since the last clear.
+  /// True when every node has sent a boot-up since add_node() or reset().
   bool all_booted() const;
   std::size_t size() const { return count_; }
   const HeartbeatNodeStatus& at(std::size_t i) const { return nodes_[i]; }

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "math/scalar_math.hpp"
 #include "model/vehicle_state.hpp"
 #include "trajectory/reference_sample.hpp"
 
@@ -32,15 +33,17 @@ inline constexpr int kMaxControllerStates = 4;
 template <class S>
 using ControllerStateVector = Eigen::Matrix<S, kMaxControllerStates, 1>;
 
+/// What a controller outputs. Default-constructed: u = 0, status ok, every diagnostic NaN.
 template <class S>
 struct ControlOutput {
-  Eigen::Matrix<S, 2, 1> u;  ///< (F1 [N], F2 [N m]) of eq. (9)
+  Eigen::Matrix<S, 2, 1> u = Eigen::Matrix<S, 2, 1>::Zero();  ///< (F1 [N], F2 [N m]) of eq. (9)
   ControlStatus status = ControlStatus::kOk;
   // Diagnostics, NaN where a controller has no such quantity.
-  Eigen::Matrix<S, 3, 1> e;  ///< body-frame velocity error (e1, e2, e3) = (vx-vxd, omega-omegad, vy-vyd), eq. (16)
-  Eigen::Matrix<S, 2, 1> y;  ///< IOL output y = K(t) e, eq. (22)
-  S eta;                     ///< IOL internal state eta = e3
-  S det_kg;                  ///< IOL: det(K G), eq. (27)
+  /// body-frame velocity error (e1, e2, e3) = (vx-vxd, omega-omegad, vy-vyd), eq. (16)
+  Eigen::Matrix<S, 3, 1> e = Eigen::Matrix<S, 3, 1>::Constant(math::quiet_nan<S>());
+  Eigen::Matrix<S, 2, 1> y = Eigen::Matrix<S, 2, 1>::Constant(math::quiet_nan<S>());  ///< IOL output y = K(t) e, eq. (22)
+  S eta = math::quiet_nan<S>();     ///< IOL internal state eta = e3
+  S det_kg = math::quiet_nan<S>();  ///< IOL: det(K G), eq. (27)
 };
 
 enum class ControllerKind : std::uint8_t { kIol = 0, kDfl = 1, kBackstepping = 2 };

@@ -4,6 +4,8 @@ foreach(_d dfl backstepping iol)
   endif()
 endforeach()
 
+skid_add_test(tracking_controller_tests SOURCES tracking_controller_test.cpp LIBS skid_core LABELS firmware control)
+
 # Not with the sanitizers: they replace malloc themselves.
 if(NOT SKID_SANITIZE)
   skid_add_test(allocation_free_tests SOURCES allocation_free_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp LIBS skid_core)

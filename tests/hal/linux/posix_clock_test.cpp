@@ -53,10 +53,23 @@ TEST(PosixClock, SleepUntilReturnsAtOrAfterTheTarget) {
   CHECK(clock.now_us() >= target);
 }
 
-TEST(PosixClock, SleepUntilAPassedTimeReturns) {
+TEST(PosixClock, SleepUntilAPassedTimeReturnsWithoutSleeping) {
+  // Ordering only: the sleeps to passed times (0, the epoch, and one microsecond ago) take less time
+  // than one real sleep of 20 ms measured on the same clock right after them. A host stall can delay
+  // one attempt, so one attempt in five must show it; a sleep that waits for passed times fails all.
   PosixClock clock;
-  clock.sleep_until_us(0);
-  clock.sleep_until_us(clock.now_us() - 1);
+  int shorter = 0;
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    const std::uint64_t t0 = clock.now_us();
+    clock.sleep_until_us(0);
+    clock.sleep_until_us(t0 - 1);
+    const std::uint64_t t1 = clock.now_us();
+    clock.sleep_until_us(t1 + 20000);
+    const std::uint64_t t2 = clock.now_us();
+    CHECK(t2 >= t1 + 20000);
+    if (t1 - t0 < t2 - t1) ++shorter;
+  }
+  CHECK(shorter >= 1);
 }
 
 TEST(PosixClock, SleepSurvivesSignals) {

@@ -85,6 +85,7 @@ const char* to_string(StartupErrorKind k) {
     case StartupErrorKind::kRatedTorqueZero: return "rated torque 0x6076 is 0";
     case StartupErrorKind::kEnableTimeout: return "drive did not reach operation enabled";
     case StartupErrorKind::kInvalidConfig: return "invalid configuration";
+    case StartupErrorKind::kScriptOverflow: return "start-up script exceeds its capacity";
   }
   return "?";
 }
@@ -128,10 +129,14 @@ void StartupSequencer::configure_node(int n, std::uint64_t now_us, FrameSink& si
   configuring_ = n;
   progress_.phase = StartupPhase::kConfigure;
   progress_.node = node_of_index(n);
-  if (n < kWheelCount) {
-    build_drive_script(config_, n, script_);
-  } else {
-    build_localization_script(config_, script_);
+  const bool complete =
+      n < kWheelCount ? build_drive_script(config_, n, script_) : build_localization_script(config_, script_);
+  if (!complete) {
+    StartupError e;
+    e.kind = StartupErrorKind::kScriptOverflow;
+    e.node = progress_.node;
+    fail(e);
+    return;
   }
   progress_.steps = script_.size();
   progress_.step = 0;

@@ -59,6 +59,7 @@ enum class StartupErrorKind : std::uint8_t {
   kRatedTorqueZero, ///< 0x6076 read as 0
   kEnableTimeout,   ///< node, drive_state
   kInvalidConfig,
+  kScriptOverflow,  ///< node: its SDO script does not fit kStartupScriptCapacity (nothing is sent to it)
 };
 
 const char* to_string(StartupPhase p);

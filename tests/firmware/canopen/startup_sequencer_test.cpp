@@ -195,6 +195,20 @@ TEST(Startup, DriveScriptFollowsDisableRemapEnable) {
   CHECK_EQUAL(4u, s.request(last - 2).value);
 }
 
+TEST(Startup, ScriptBuildersReportAScriptTooSmall) {
+  // 34 transfers per drive, 17 for the localization node: one fewer does not fit.
+  SdoScript<34> drive_fits;
+  SdoScript<33> drive_short;
+  CHECK_TRUE(build_drive_script(config, 0, drive_fits));
+  CHECK_FALSE(build_drive_script(config, 0, drive_short));
+  CHECK_TRUE(drive_short.overflowed());
+  SdoScript<17> loc_fits;
+  SdoScript<16> loc_short;
+  CHECK_TRUE(build_localization_script(config, loc_fits));
+  CHECK_FALSE(build_localization_script(config, loc_short));
+  CHECK(kStartupScriptCapacity >= 34);
+}
+
 TEST(Startup, PowerOnToOperationEnabled) {
   StartupSequencer seq(config);
   seq.start(now, bus);

@@ -10,6 +10,9 @@
 
 namespace skid::hal {
 
+/// The transmit deadline that never passes: the frame is sent whenever the bus can take it.
+inline constexpr std::uint64_t kNoTxDeadline = UINT64_MAX;
+
 /// Error state of the CAN controller (ISO 11898-1 fault confinement).
 enum class CanBusState : std::uint8_t { kErrorActive = 0, kErrorWarning, kErrorPassive, kBusOff };
 
@@ -40,7 +43,8 @@ class CanBus {
   virtual ~CanBus() = default;
 
   /// Queues a frame; a frame whose tx_deadline_us (clock time) has passed, now_us() > tx_deadline_us,
-  /// is dropped and counted in tx_timed_out. Never blocks. Pass UINT64_MAX for "no deadline".
+  /// is dropped and counted in tx_timed_out. Never blocks. Pass kNoTxDeadline for "no deadline". A
+  /// board whose controller keeps a transmit queue may also abort a queued frame at its deadline.
   virtual CanSendResult send(const CanFrame& frame, std::uint64_t tx_deadline_us) = 0;
 
   /// Takes the next received data frame if there is one; never blocks. timestamp_us is the receive

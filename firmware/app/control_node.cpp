@@ -74,8 +74,8 @@ ControlNode::ControlNode(const ControlNodeConfig& config, const model::VehiclePa
       vehicle_(vehicle),
       trajectory_(trajectory),
       controller_(controller),
-      sink_(sink),
-      startup_(config.startup) {
+      startup_(config.startup),
+      tx_(sink, counters_.tx_refused) {
   canopen::SyncConfig sc;
   sc.cob_id = config_.startup.layout.sync_cob_id;
   sc.period_us = config_.period_us;
@@ -103,7 +103,7 @@ void ControlNode::start(std::uint64_t now_us) {
     return;
   }
   phase_ = NodePhase::kStartup;
-  startup_.start(now_us, sink_);
+  startup_.start(now_us, tx_);
   if (startup_.failed()) fail("start-up failed", 0, 0, canopen::to_string(startup_.error().kind));
 }
 
@@ -139,7 +139,7 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
   }
 
   if (phase_ == NodePhase::kStartup) {
-    startup_.on_frame(frame, now_us, sink_);
+    startup_.on_frame(frame, now_us, tx_);
     if (startup_.failed()) {
       fail("start-up failed", startup_.error().node, 0, canopen::to_string(startup_.error().kind));
       return;
@@ -187,7 +187,7 @@ void ControlNode::on_time(std::uint64_t now_us) {
   now_us_ = now_us;
   if (!active()) return;
   if (phase_ == NodePhase::kStartup) {
-    startup_.process(now_us, sink_);
+    startup_.process(now_us, tx_);
     if (startup_.failed()) {
       const canopen::StartupError& e = startup_.error();
       fail("start-up failed", e.node, 0, canopen::to_string(e.kind));
@@ -217,7 +217,7 @@ void ControlNode::send_sync(std::uint64_t now_us) {
       return;
     }
   }
-  if (sync_.process(now_us, sink_) == 0) return;
+  if (sync_.process(now_us, tx_) == 0) return;
   ++sync_number_;
   ++counters_.syncs_sent;
   last_sync_us_ = now_us;
@@ -269,7 +269,8 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
   }
   if (r.torque_clamped) ++counters_.torque_clamps;
   const hal::CanFrame f = canopen::encode_torque_targets(layout, torque, rated, &r.torque_saturated);
-  sink_.send(f);
+  tx_.send(f, sync_.next_due_us());  // stale once the next SYNC is due
+  ++counters_.targets_sent;
   last_targets_us_ = now_us;
   std::int16_t permille[canopen::kWheelCount];
   canopen::decode_torque_targets_raw(layout, f, permille);
@@ -279,7 +280,7 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
 
 void ControlNode::send_zero_targets() {
   const std::int16_t zero[canopen::kWheelCount] = {0, 0, 0, 0};
-  sink_.send(canopen::encode_torque_targets_raw(config_.startup.layout, zero));
+  tx_.send(canopen::encode_torque_targets_raw(config_.startup.layout, zero), hal::kNoTxDeadline);
 }
 
 void ControlNode::stop_outputs(bool quick_stop) {
@@ -288,8 +289,8 @@ void ControlNode::stop_outputs(bool quick_stop) {
   send_zero_targets();
   const canopen::Cia402Command c = quick_stop ? canopen::Cia402Command::kQuickStop : canopen::Cia402Command::kDisableVoltage;
   for (int w = 0; w < canopen::kWheelCount; ++w)
-    sink_.send(canopen::encode_controlword_rpdo(layout, w, canopen::controlword_of(c)));
-  sink_.send(canopen::encode_nmt(canopen::NmtCommand::kStop, 0));
+    tx_.send(canopen::encode_controlword_rpdo(layout, w, canopen::controlword_of(c)), hal::kNoTxDeadline);
+  tx_.send(canopen::encode_nmt(canopen::NmtCommand::kStop, 0), hal::kNoTxDeadline);
 }
 
 void ControlNode::finish_run() {

@@ -8,7 +8,9 @@
 //   - on complete feedback of SYNC k (k counted from the run start, the first SYNC at which all four
 //     drives report operation enabled, docs/timing.md): reference = trajectory.sample(t_k), t_k = k T,
 //     u = controller.step(ref, measured, T), u -> side forces -> wheel torques (eq. 9, model/input_map),
-//     clamped to 0x6072, encoded in the shared target RPDO 0x200 and sent;
+//     clamped to 0x6072, encoded in the shared target RPDO 0x200 and sent with the next SYNC's due time
+//     as its transmit deadline (the targets are stale after it); the SYNC's own deadline is the grid
+//     time after it (canopen::SyncProducer); start-up and stop frames have none;
 //   - after `cycles` periods logs the final state (controller evaluated, not stepped), sends zero
 //     targets, disables the drives (CiA 402 disable voltage) and stops all nodes (NMT stop);
 //   - on a fault (heartbeat timeout, EMCY with an error code, a drive leaving operation enabled,
@@ -91,6 +93,8 @@ struct NodeCounters {
   std::uint64_t emcy = 0;              ///< EMCY frames received from watched nodes
   std::uint64_t heartbeat_timeouts = 0;
   std::uint64_t torque_clamps = 0;     ///< cycles with a clamped wheel torque
+  std::uint64_t targets_sent = 0;      ///< target frames offered in control cycles (not the stop's zero targets)
+  std::uint64_t tx_refused = 0;        ///< frames of the node the sink refused (deadline passed, bus-off, queue full)
 };
 
 class ControlNode {
@@ -136,11 +140,26 @@ class ControlNode {
   void stop_outputs(bool quick_stop);
   void send_zero_targets();
 
+  /// Every frame of the node and of its services goes out through this port; a frame the sink refuses
+  /// is counted in NodeCounters::tx_refused.
+  class TxPort final : public canopen::FrameSink {
+   public:
+    TxPort(canopen::FrameSink& sink, std::uint64_t& refused) : sink_(sink), refused_(refused) {}
+    bool send(const hal::CanFrame& frame, std::uint64_t tx_deadline_us) override {
+      if (sink_.send(frame, tx_deadline_us)) return true;
+      ++refused_;
+      return false;
+    }
+
+   private:
+    canopen::FrameSink& sink_;
+    std::uint64_t& refused_;
+  };
+
   ControlNodeConfig config_;
   model::VehicleParams<double> vehicle_;
   const trajectory::AnyTrajectory<double>& trajectory_;
   control::TrackingController<double>& controller_;
-  canopen::FrameSink& sink_;
   CycleObserver* observer_ = nullptr;
 
   canopen::StartupSequencer startup_;
@@ -152,6 +171,7 @@ class ControlNode {
   NodePhase phase_ = NodePhase::kIdle;
   char reason_[kReasonCapacity] = {};
   NodeCounters counters_;
+  TxPort tx_;
   std::uint64_t now_us_ = 0;
 
   // per-SYNC feedback

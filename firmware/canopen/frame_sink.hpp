@@ -1,35 +1,41 @@
 // How the CANopen layer emits frames. Every service takes a FrameSink& and calls send() for each frame
-// it produces, in order, synchronously; nothing is queued inside the services. The firmware's control
-// node forwards to hal::CanBus::send() with its deadline, the host emulator to its in-memory bus, a
-// test to a FrameBuffer that it then reads like a trace.
+// it produces, in order, synchronously; nothing is queued inside the services. Each frame carries a
+// transmit deadline: the absolute time on the firmware clock after which it is stale and must not go
+// out (a torque target once the next SYNC is due), or hal::kNoTxDeadline. app::BusFrameSink forwards
+// frame and deadline to hal::CanBus::send(); a test records them (FrameBuffer, or a sink of its own).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
+#include "hal/can_bus.hpp"
 #include "hal/can_frame.hpp"
 
 namespace skid::canopen {
 
 class FrameSink {
  public:
-  virtual void send(const hal::CanFrame& frame) = 0;
+  /// Offers a frame for transmission before tx_deadline_us (hal::kNoTxDeadline: no deadline). True
+  /// when it was queued; false when it was refused (deadline passed, bus-off, queue full, ...): the
+  /// frame is then not sent, and the caller decides whether that matters (it counts it).
+  virtual bool send(const hal::CanFrame& frame, std::uint64_t tx_deadline_us) = 0;
 
  protected:
   ~FrameSink() = default;
 };
 
-/// Fixed-capacity sink that records frames in order; frames beyond the capacity are counted in
-/// dropped() and not stored.
+/// Fixed-capacity sink that records frames in order (deadlines are not checked: it has no clock);
+/// frames beyond the capacity are refused, counted in dropped() and not stored.
 template <std::size_t N>
 class FrameBuffer final : public FrameSink {
  public:
-  void send(const hal::CanFrame& frame) override {
+  bool send(const hal::CanFrame& frame, std::uint64_t /*tx_deadline_us*/) override {
     if (size_ < N) {
       frames_[size_++] = frame;
-    } else {
-      ++dropped_;
+      return true;
     }
+    ++dropped_;
+    return false;
   }
   void clear() {
     size_ = 0;

@@ -119,7 +119,7 @@ void StartupSequencer::start(std::uint64_t now_us, FrameSink& sink) {
     fail(e);
     return;
   }
-  sink.send(encode_nmt(NmtCommand::kResetCommunication, 0));
+  sink.send(encode_nmt(NmtCommand::kResetCommunication, 0), hal::kNoTxDeadline);
   progress_.phase = StartupPhase::kWaitBootUp;
   progress_.node = node_of_index(0);
   phase_start_us_ = now_us;
@@ -182,7 +182,7 @@ void StartupSequencer::after_script(std::uint64_t now_us, FrameSink& sink) {
     configure_node(configuring_ + 1, now_us, sink);
     return;
   }
-  sink.send(encode_nmt(NmtCommand::kStart, 0));
+  sink.send(encode_nmt(NmtCommand::kStart, 0), hal::kNoTxDeadline);
   progress_.phase = StartupPhase::kEnableDrives;
   progress_.node = 0;
   progress_.nodes_done = 0;
@@ -217,7 +217,7 @@ void StartupSequencer::on_frame(const hal::CanFrame& frame, std::uint64_t now_us
       if (!decode_drive_feedback(config_.layout, frame, rated_torque_nm_, wheel, fb)) return;
       std::uint16_t cw = 0;
       if (progress_.phase == StartupPhase::kEnableDrives && drive_[wheel].on_statusword(fb.statusword, now_us, cw))
-        sink.send(encode_controlword_rpdo(config_.layout, wheel, cw));
+        sink.send(encode_controlword_rpdo(config_.layout, wheel, cw), hal::kNoTxDeadline);  // repeated on no progress
       if (progress_.phase == StartupPhase::kOperational) {
         drive_[wheel].on_statusword(fb.statusword, now_us, cw);  // state tracking only
         return;

@@ -54,7 +54,7 @@ bool CanopenSlave::on_frame(const hal::CanFrame& frame, canopen::FrameSink& sink
     if (boot) {
       reset_dictionary();
       on_reset();
-      sink.send(canopen::encode_boot_up(node_));
+      sink.send(canopen::encode_boot_up(node_), hal::kNoTxDeadline);
     }
     if (nmt_ == NmtState::kOperational && before != NmtState::kOperational) configure_pdos();
     if (nmt_ != before || boot) on_nmt(nmt_);
@@ -94,7 +94,7 @@ bool CanopenSlave::tpdo_on_sync(int n, const canopen::SyncMessage& sync, canopen
   if (!tpdo_sched_[n - 1].on_sync(sync.has_counter, sync.counter)) return false;
   hal::CanFrame out;
   if (canopen::encode_pdo_from_od(t.map, od_, t.comm.can_id(), out) != 0) return false;
-  sink.send(out);
+  sink.send(out, hal::kNoTxDeadline);  // the emulated nodes send their PDOs without a deadline
   return true;
 }
 

@@ -81,7 +81,7 @@ void DriveEmulator::raise_fault(std::uint16_t error_code, canopen::FrameSink& si
   m.node = node();
   m.error_code = error_code;
   m.error_register = 0x01;  // generic error
-  sink.send(canopen::encode_emcy(m));
+  sink.send(canopen::encode_emcy(m), hal::kNoTxDeadline);
 }
 
 }  // namespace skid::emu

@@ -50,10 +50,12 @@ class TimedSink final : public canopen::FrameSink {
  public:
   TimedSink(hal::CanBus& bus, const hal::Clock& clock, std::uint32_t sync_id, std::uint32_t target_id)
       : bus_(bus), clock_(clock), sync_id_(sync_id), target_id_(target_id) {}
-  void send(const hal::CanFrame& f) override {
+  bool send(const hal::CanFrame& f, std::uint64_t tx_deadline_us) override {
     if (f.identifier() == sync_id_) sync_sent_us = clock_.now_us(), sync_sent = true;
     if (f.identifier() == target_id_) target_sent_us = clock_.now_us(), target_sent = true;
-    if (bus_.send(f, UINT64_MAX) != hal::CanSendResult::kQueued) ++refused;
+    if (bus_.send(f, tx_deadline_us) == hal::CanSendResult::kQueued) return true;
+    ++refused;
+    return false;
   }
   std::uint64_t sync_sent_us = 0, target_sent_us = 0, refused = 0;
   bool sync_sent = false, target_sent = false;

@@ -23,8 +23,10 @@ bool SdoClient::start(const SdoRequest& r, std::uint64_t now_us, FrameSink& sink
   result_.request = r;
   busy_ = true;
   started_us_ = now_us;
+  // No transmit deadline: a request that does not go out ends in the SDO timeout.
   sink.send(r.direction == SdoDirection::kWrite ? encode_sdo_download_request(r.node, r.index, r.sub, r.value, r.size)
-                                                : encode_sdo_upload_request(r.node, r.index, r.sub));
+                                                : encode_sdo_upload_request(r.node, r.index, r.sub),
+            hal::kNoTxDeadline);
   return true;
 }
 
@@ -36,7 +38,7 @@ void SdoClient::finish(SdoStatus status, SdoAbortCode code) {
 
 void SdoClient::abort(SdoAbortCode code, SdoStatus status, FrameSink& sink) {
   const SdoRequest& r = result_.request;
-  sink.send(encode_sdo_abort(r.node, true, r.index, r.sub, code));
+  sink.send(encode_sdo_abort(r.node, true, r.index, r.sub, code), hal::kNoTxDeadline);
   finish(status, code);
 }
 

@@ -28,24 +28,24 @@ void SyncProducer::start(std::uint64_t now_us) {
   counter_ = 0;
 }
 
-void SyncProducer::send_now(FrameSink& sink) {
+bool SyncProducer::send_now(FrameSink& sink, std::uint64_t tx_deadline_us) {
   std::uint8_t c = 0;
   if (config_.counter_overflow != 0) {
     c = static_cast<std::uint8_t>(counter_ >= config_.counter_overflow ? 1 : counter_ + 1);
     counter_ = c;
   }
-  sink.send(encode_sync(config_.cob_id, c));
   ++sent_;
+  return sink.send(encode_sync(config_.cob_id, c), tx_deadline_us);
 }
 
 int SyncProducer::process(std::uint64_t now_us, FrameSink& sink) {
   if (!running_ || now_us < next_us_) return 0;
-  send_now(sink);
   next_us_ += config_.period_us;
   while (next_us_ <= now_us) {
     next_us_ += config_.period_us;
     ++missed_;
   }
+  send_now(sink, next_us_);
   return 1;
 }
 

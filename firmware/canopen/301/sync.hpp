@@ -46,11 +46,14 @@ class SyncProducer {
 
   /// Sends the SYNC when due (now_us >= next_due_us()); at most one frame per call. Periods that
   /// were missed completely are skipped and counted in missed(); the schedule stays on the grid
-  /// start + k * period. Returns the number of frames sent (0 or 1).
+  /// start + k * period. The SYNC's transmit deadline is the next grid time after now_us (it must not
+  /// collide with the next SYNC). Returns the number of frames offered to the sink (0 or 1); the counter
+  /// advances whether or not the sink queued it.
   int process(std::uint64_t now_us, FrameSink& sink);
 
-  /// Sends one SYNC now, regardless of the schedule (a lock-step master that drives its cycle itself).
-  void send_now(FrameSink& sink);
+  /// Sends one SYNC now, regardless of the schedule (a master that drives its cycle itself).
+  /// Returns whether the sink queued it.
+  bool send_now(FrameSink& sink, std::uint64_t tx_deadline_us);
 
   std::uint64_t next_due_us() const { return next_us_; }
   std::uint8_t last_counter() const { return counter_; }  ///< counter of the last SYNC sent (0 before)

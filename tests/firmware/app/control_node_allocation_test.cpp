@@ -24,7 +24,7 @@ namespace {
 /// Plays the nodes: answers SDO requests (0x6076 = 30 N m) and boot-ups; frames kept in a fixed buffer.
 struct Peer final : canopen::FrameSink {
   canopen::FrameBuffer<64> out;
-  void send(const CanFrame& f) override { out.send(f); }
+  bool send(const CanFrame& f, std::uint64_t tx_deadline_us) override { return out.send(f, tx_deadline_us); }
 };
 
 CanFrame sdo_reply(const CanFrame& req) {
@@ -56,7 +56,7 @@ TEST(ControlNodeAllocation, RunningCyclesAllocateNothing) {
   for (int n : {1, 2, 3, 4, 16}) node.on_frame(canopen::encode_boot_up(static_cast<std::uint8_t>(n)), now);
   for (int guard = 0; guard < 1000 && node.awaiting(); ++guard) {
     canopen::FrameBuffer<64> pending;
-    for (const CanFrame& f : peer.out) pending.send(f);
+    for (const CanFrame& f : peer.out) pending.send(f, hal::kNoTxDeadline);
     peer.out.clear();
     for (const CanFrame& f : pending)
       if (f.identifier() > 0x600 && f.identifier() < 0x680) node.on_frame(sdo_reply(f), now);

@@ -44,9 +44,21 @@ class FixedController final : public control::TrackingController<double> {
   }
 };
 
+/// Records every frame with its transmit deadline; refuses (and records nothing) while `refuse` is set.
 struct VectorSink final : canopen::FrameSink {
   std::vector<CanFrame> frames;
-  void send(const CanFrame& f) override { frames.push_back(f); }
+  std::vector<std::uint64_t> deadlines;
+  bool refuse = false;
+  std::size_t refused = 0;
+  bool send(const CanFrame& f, std::uint64_t tx_deadline_us) override {
+    if (refuse) {
+      ++refused;
+      return false;
+    }
+    frames.push_back(f);
+    deadlines.push_back(tx_deadline_us);
+    return true;
+  }
 };
 
 struct Records final : app::CycleObserver {
@@ -321,4 +333,36 @@ TEST(ControlNode, StartWithAnInvalidConfigurationFailsNamingTheFieldAndTheRange)
   CHECK(sink.frames.at(0) == frame(0x200, {0, 0, 0, 0, 0, 0, 0, 0}));
   CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
   CHECK_EQUAL(6u, sink.frames.size());
+}
+
+TEST(ControlNode, TargetsAndSyncCarryTheNextSyncAsDeadlineStopFramesNone) {
+  cfg.cycles = 1;
+  to_running();
+  // SYNC sent at `now`, targets on its feedback at `now`: both stale once the next SYNC is due.
+  const std::uint64_t t_sync = now;
+  CHECK_EQUAL(0x200u, sink.frames.back().identifier());
+  CHECK_EQUAL(t_sync + 2000u, sink.deadlines.back());
+  CHECK(sink.frames[sink.frames.size() - 2] == frame(0x080, {0x01}));  // SYNC 1 (the run's t = 0), then the targets
+  CHECK_EQUAL(t_sync + 2000u, sink.deadlines[sink.frames.size() - 2]);
+  // Start-up frames (NMT, SDO) and the end-of-run frames have no deadline.
+  CHECK_EQUAL(hal::kNoTxDeadline, sink.deadlines.front());
+  const std::size_t before = sink.frames.size();
+  sync_now();
+  feedback(kOpEnabled, {});  // k = 1 = cycles: final record, zero targets, disable, NMT stop
+  CHECK(node->phase() == app::NodePhase::kFinished);
+  CHECK_EQUAL(before + 1 + 6, sink.frames.size());  // SYNC, then the six stop frames
+  for (std::size_t i = before + 1; i < sink.frames.size(); ++i) CHECK_EQUAL(hal::kNoTxDeadline, sink.deadlines[i]);
+  CHECK_EQUAL(1u, node->counters().targets_sent);
+  CHECK_EQUAL(0u, node->counters().tx_refused);
+}
+
+TEST(ControlNode, RefusedFramesAreCounted) {
+  to_running();
+  sink.refuse = true;
+  sync_now();  // the SYNC is refused
+  feedback(kOpEnabled, {});  // so are the targets of this cycle
+  CHECK_EQUAL(2u, node->counters().tx_refused);
+  CHECK_EQUAL(2u, node->counters().targets_sent);  // offered, whether queued or not
+  CHECK_EQUAL(2u, node->counters().syncs_sent);
+  CHECK(node->phase() == app::NodePhase::kRunning);
 }

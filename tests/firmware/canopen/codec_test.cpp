@@ -21,6 +21,17 @@ CanFrame frame(std::uint32_t id, std::uint8_t dlc, std::initializer_list<std::ui
   for (std::uint8_t b : bytes) f.data[i++] = b;
   return f;
 }
+
+/// Records the deadline of every frame; refuses every frame when `refuse` is set.
+struct DeadlineLog final : FrameSink {
+  std::uint64_t deadlines[8] = {};
+  int n = 0;
+  bool refuse = false;
+  bool send(const CanFrame&, std::uint64_t tx_deadline_us) override {
+    if (n < 8) deadlines[n++] = tx_deadline_us;
+    return !refuse;
+  }
+};
 }  // namespace
 
 TEST_GROUP(Nmt){};
@@ -110,7 +121,7 @@ TEST(Sync, Overflow240WrapsAt240) {
   c.counter_overflow = 240;
   p.configure(c);
   FrameBuffer<250> out;
-  for (int i = 0; i < 242; ++i) p.send_now(out);
+  for (int i = 0; i < 242; ++i) CHECK_TRUE(p.send_now(out, skid::hal::kNoTxDeadline));
   CHECK_EQUAL(240, out[239].data[0]);
   CHECK_EQUAL(1, out[240].data[0]);
   CHECK_EQUAL(2, out[241].data[0]);
@@ -135,6 +146,28 @@ TEST(Sync, NoCounterGivesEmptyFrameAndMissedPeriodsAreSkipped) {
   CHECK_FALSE(decode_sync(frame(0x080, 1, {0}), 0x080, m));
 }
 
+TEST(Sync, TransmitDeadlineIsTheNextGridTime) {
+  // T = 1000 us from 0: the SYNC due at 1000 and sent at 1000 or 1700 must be out before 2000; sent at
+  // 3500 (two periods skipped), before 4000. A refused SYNC still uses its slot and its counter.
+  SyncProducer p;
+  SyncConfig c;
+  c.period_us = 1000;
+  c.counter_overflow = 240;
+  p.configure(c);
+  p.start(0);
+  DeadlineLog log;
+  CHECK_EQUAL(1, p.process(1000, log));
+  CHECK_EQUAL(1, p.process(2700, log));
+  log.refuse = true;
+  CHECK_EQUAL(1, p.process(5500, log));
+  CHECK_EQUAL(3, log.n);
+  CHECK_EQUAL(2000u, log.deadlines[0]);
+  CHECK_EQUAL(3000u, log.deadlines[1]);
+  CHECK_EQUAL(6000u, log.deadlines[2]);
+  CHECK_EQUAL(3u, p.last_counter());
+  CHECK_EQUAL(2u, p.missed());
+}
+
 TEST(Sync, ConfigCheckNamesField) {
   SyncConfig c;
   c.counter_overflow = 1;
@@ -153,6 +186,18 @@ TEST(Heartbeat, ProducerPeriod) {
   CHECK_EQUAL(0, p.process(99999, NmtState::kOperational, out));
   CHECK_EQUAL(1, p.process(100000, NmtState::kOperational, out));
   CHECK(out[0] == frame(0x703, 1, {0x05}));
+}
+
+TEST(Heartbeat, ProducerDeadlineIsTheNextHeartbeat) {
+  HeartbeatProducer p;
+  p.configure(3, 100);
+  p.start(0);
+  DeadlineLog log;
+  CHECK_EQUAL(1, p.process(100000, NmtState::kOperational, log));
+  CHECK_EQUAL(1, p.process(350000, NmtState::kOperational, log));  // late: 200 ms missed, not made up
+  CHECK_EQUAL(200000u, log.deadlines[0]);
+  CHECK_EQUAL(400000u, log.deadlines[1]);
+  CHECK_EQUAL(400000u, p.next_due_us());
 }
 
 TEST(Heartbeat, ConsumerReportsBootUpStateChangeTimeoutAndResume) {

@@ -62,7 +62,7 @@ struct FakeDrive {
 
 struct Bus final : FrameSink {
   FrameBuffer<64> pending;
-  void send(const CanFrame& f) override { pending.send(f); }
+  bool send(const CanFrame& f, std::uint64_t tx_deadline_us) override { return pending.send(f, tx_deadline_us); }
 };
 
 }  // namespace
@@ -106,7 +106,7 @@ TEST_GROUP(Startup) {
   void deliver(StartupSequencer& seq) {
     for (int round = 0; round < 20 && !bus.pending.empty(); ++round) {
       FrameBuffer<64> frames = {};
-      for (const CanFrame& f : bus.pending) frames.send(f);
+      for (const CanFrame& f : bus.pending) frames.send(f, skid::hal::kNoTxDeadline);
       bus.pending.clear();
       for (const CanFrame& f : frames) {
         node_side(f);
@@ -125,7 +125,7 @@ TEST_GROUP(Startup) {
         if (boot) {
           drive[w].dev.reset();
           drive[w].dev.power_up_complete();
-          bus.send(encode_boot_up(layout.drive_node[w]));
+          bus.send(encode_boot_up(layout.drive_node[w]), skid::hal::kNoTxDeadline);
         }
         if (drive[w].nmt == NmtState::kOperational) {
           PdoCommParams c;
@@ -134,7 +134,7 @@ TEST_GROUP(Startup) {
           drive[w].tpdo1.configure(c.transmission_type, c.sync_start);
         }
       }
-      if (r.addresses(16) && r.command == NmtCommand::kResetCommunication) bus.send(encode_boot_up(16));
+      if (r.addresses(16) && r.command == NmtCommand::kResetCommunication) bus.send(encode_boot_up(16), skid::hal::kNoTxDeadline);
       return;
     }
     SyncMessage sm;
@@ -147,7 +147,7 @@ TEST_GROUP(Startup) {
         read_pdo_config(drive[w].od, 0x1800, 0x1A00, c, m);
         CanFrame out;
         CHECK_EQUAL(0u, encode_pdo_from_od(m, drive[w].od, c.can_id(), out));
-        bus.send(out);
+        bus.send(out, skid::hal::kNoTxDeadline);
       }
       return;
     }

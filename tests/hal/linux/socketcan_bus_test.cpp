@@ -30,7 +30,7 @@ using skid::hal::SocketCanOptions;
 
 namespace {
 
-constexpr std::uint64_t kNoDeadline = UINT64_MAX;
+constexpr std::uint64_t kNoDeadline = skid::hal::kNoTxDeadline;
 constexpr std::uint64_t kWaitUs = 2'000'000;  // generous: only a lost frame ever waits this long
 
 std::string test_iface() {

@@ -25,7 +25,7 @@ CanFrame frame(std::uint32_t id, std::uint8_t len, std::uint8_t first_byte) {
   return f;
 }
 
-constexpr std::uint64_t kNoDeadline = UINT64_MAX;
+constexpr std::uint64_t kNoDeadline = skid::hal::kNoTxDeadline;
 
 }  // namespace
 
@@ -209,7 +209,7 @@ TEST(InMemoryBus, WaitReceiveRunsTheHookOnlyWhenTheQueueIsEmpty) {
   bus.set_wait_hook([&](InMemoryEndpoint& waiter, std::uint64_t timeout_us) {
     ++hook_calls;
     hook_timeout = timeout_us;
-    if (waiter.index() == master.index()) drive.send(frame(0x181, 1, 7), UINT64_MAX);  // the drive answers
+    if (waiter.index() == master.index()) drive.send(frame(0x181, 1, 7), kNoDeadline);  // the drive answers
   });
   CHECK_TRUE(master.wait_receive(500));
   LONGS_EQUAL(1, hook_calls);

@@ -26,7 +26,10 @@ namespace {
 
 struct VectorSink final : canopen::FrameSink {
   std::vector<CanFrame> frames;
-  void send(const CanFrame& f) override { frames.push_back(f); }
+  bool send(const CanFrame& f, std::uint64_t) override {
+    frames.push_back(f);
+    return true;
+  }
 };
 
 sim::Scenario scenario(int delay) {
@@ -62,7 +65,7 @@ struct Harness {
     }
   }
   void send(const CanFrame& f) {
-    to_emu.send(f);
+    to_emu.send(f, hal::kNoTxDeadline);
     pump();
   }
   void sync() {

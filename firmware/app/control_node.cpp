@@ -89,6 +89,7 @@ ControlNode::ControlNode(const ControlNodeConfig& config, const model::VehiclePa
 void ControlNode::start(std::uint64_t now_us) {
   now_us_ = now_us;
   counters_ = NodeCounters{};
+  bus_state_ = hal::CanBusState::kErrorActive;  // a bus still bus-off fails at the loop's next report
   reason_[0] = '\0';
   running_ = false;
   sync_number_ = 0;
@@ -206,6 +207,17 @@ void ControlNode::on_time(std::uint64_t now_us) {
     }
   }
   if (sync_.running() && now_us >= sync_.next_due_us()) send_sync(now_us);
+}
+
+void ControlNode::on_bus_state(hal::CanBusState state, std::uint64_t now_us) {
+  if (state == bus_state_) return;
+  bus_state_ = state;
+  now_us_ = now_us;
+  if (state == hal::CanBusState::kErrorPassive) ++counters_.error_passive;
+  if (state == hal::CanBusState::kBusOff) {
+    ++counters_.bus_off;
+    fail("CAN bus-off", 0, 0, nullptr);
+  }
 }
 
 void ControlNode::send_sync(std::uint64_t now_us) {

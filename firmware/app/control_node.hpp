@@ -14,8 +14,11 @@
 //   - after `cycles` periods logs the final state (controller evaluated, not stepped), sends zero
 //     targets, disables the drives (CiA 402 disable voltage) and stops all nodes (NMT stop);
 //   - on a fault (heartbeat timeout, EMCY with an error code, a drive leaving operation enabled,
-//     feedback missing for max_missing_cycles cycles in a row, a start-up error) sends zero targets,
-//     quick stop to every drive and NMT stop, and enters kFailed with a reason text.
+//     feedback missing for max_missing_cycles cycles in a row, a start-up error, the CAN controller
+//     bus-off) sends zero targets, quick stop to every drive and NMT stop, and enters kFailed with a
+//     reason text;
+//   - learns the CAN controller's error state from its loop (on_bus_state, every iteration): bus-off
+//     is a fault, entering error-passive is counted.
 // Lock-step hosts advance simulated time only while awaiting() is false (docs/timing.md).
 //
 // Scalar type: the node works in double (the bus codecs of canopen/robot_bus_layout.hpp are double);
@@ -34,6 +37,7 @@
 #include "canopen/startup_sequencer.hpp"
 #include "config/config_error.hpp"
 #include "control/tracking_controller.hpp"
+#include "hal/can_bus.hpp"
 #include "model/input_map.hpp"
 #include "model/vehicle_params.hpp"
 #include "trajectory/any_trajectory.hpp"
@@ -95,6 +99,8 @@ struct NodeCounters {
   std::uint64_t torque_clamps = 0;     ///< cycles with a clamped wheel torque
   std::uint64_t targets_sent = 0;      ///< target frames offered in control cycles (not the stop's zero targets)
   std::uint64_t tx_refused = 0;        ///< frames of the node the sink refused (deadline passed, bus-off, queue full)
+  std::uint64_t error_passive = 0;     ///< times the CAN controller entered error-passive
+  std::uint64_t bus_off = 0;           ///< times the CAN controller entered bus-off
 };
 
 class ControlNode {
@@ -113,6 +119,13 @@ class ControlNode {
   void on_frame(const hal::CanFrame& frame, std::uint64_t now_us);
   /// Time has reached now_us: timeouts, SYNC when due. Call at next_deadline_us() at the latest.
   void on_time(std::uint64_t now_us);
+  /// The CAN controller's error state as the bus reports it (hal::CanBus::state()); the loops call it at
+  /// every iteration. Entering bus-off while active is a fault ("CAN bus-off"): the node offers zero
+  /// targets, quick stop and NMT stop as on every fault, but a bus-off controller refuses them (counted
+  /// in tx_refused), so the drives keep their last targets until their own loss-of-master reaction
+  /// (heartbeat consumer, 0x6007) stops them; the node does not retry. Entering error-passive is counted.
+  void on_bus_state(hal::CanBusState state, std::uint64_t now_us);
+  hal::CanBusState bus_state() const { return bus_state_; }
 
   NodePhase phase() const { return phase_; }
   bool active() const { return phase_ == NodePhase::kStartup || phase_ == NodePhase::kRunning; }
@@ -169,6 +182,7 @@ class ControlNode {
   canopen::ThetaUnwrapper theta_;
 
   NodePhase phase_ = NodePhase::kIdle;
+  hal::CanBusState bus_state_ = hal::CanBusState::kErrorActive;
   char reason_[kReasonCapacity] = {};
   NodeCounters counters_;
   TxPort tx_;

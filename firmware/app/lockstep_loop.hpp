@@ -3,6 +3,7 @@
 // (an in-memory bus whose wait_receive() runs the emulated robot in the same thread).
 //
 //   while the node is active:
+//     tell the node the bus's error state (node.on_bus_state);
 //     deliver every received frame (stamped with the simulated time);
 //     awaiting a response -> bus.wait_receive(watchdog_us of WALL time); nothing -> error "peer silent";
 //     else               -> clock.sleep_until_us(next deadline) (the lock-step clock jumps there), on_time().
@@ -38,6 +39,8 @@ inline LockstepOutcome run_lockstep(ControlNode& node, hal::CanBus& bus, hal::Cl
   LockstepStats& st = stats != nullptr ? *stats : local;
   node.start(clock.now_us());
   while (node.active()) {
+    node.on_bus_state(bus.state(), clock.now_us());
+    if (!node.active()) break;
     hal::CanFrame f;
     std::uint64_t ts = 0;
     bool any = false;

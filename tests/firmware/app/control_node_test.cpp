@@ -366,3 +366,34 @@ TEST(ControlNode, RefusedFramesAreCounted) {
   CHECK_EQUAL(2u, node->counters().syncs_sent);
   CHECK(node->phase() == app::NodePhase::kRunning);
 }
+
+TEST(ControlNode, BusOffWhileRunningFailsAndTheRefusedStopFramesAreCounted) {
+  to_running();
+  node->on_bus_state(hal::CanBusState::kErrorWarning, now);
+  node->on_bus_state(hal::CanBusState::kErrorPassive, now);
+  node->on_bus_state(hal::CanBusState::kErrorPassive, now);  // still passive: counted once
+  node->on_bus_state(hal::CanBusState::kErrorActive, now);
+  node->on_bus_state(hal::CanBusState::kErrorPassive, now);
+  CHECK_EQUAL(2u, node->counters().error_passive);
+  CHECK(node->phase() == app::NodePhase::kRunning);
+  sync_now();
+  const std::size_t before = sink.frames.size();
+  sink.refuse = true;  // a bus-off controller takes no frame
+  node->on_bus_state(hal::CanBusState::kBusOff, now);
+  CHECK(node->phase() == app::NodePhase::kFailed);
+  STRCMP_EQUAL("CAN bus-off at cycle 1", node->reason());
+  CHECK_EQUAL(1u, node->counters().bus_off);
+  CHECK_EQUAL(6u, node->counters().tx_refused);  // zero targets, 4 quick stops, NMT stop
+  CHECK_EQUAL(before, sink.frames.size());
+  CHECK(node->bus_state() == hal::CanBusState::kBusOff);
+}
+
+TEST(ControlNode, BusOffBeforeStartFailsAtTheFirstReportAfterStart) {
+  make();
+  node->on_bus_state(hal::CanBusState::kBusOff, now);  // idle: nothing to stop
+  CHECK(node->phase() == app::NodePhase::kIdle);
+  node->start(now);
+  node->on_bus_state(hal::CanBusState::kBusOff, now);
+  CHECK(node->phase() == app::NodePhase::kFailed);
+  STRCMP_EQUAL("CAN bus-off", node->reason());
+}

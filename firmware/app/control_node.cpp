@@ -139,8 +139,19 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
     if (heartbeat_.on_frame(frame, now_us, &ev)) return;
   }
 
+  // A drive's TPDO1 is decoded once, here: the sequencer's enable phase and the cycle both use it.
+  double rated[canopen::kWheelCount];
+  for (int w = 0; w < canopen::kWheelCount; ++w) rated[w] = startup_.rated_torque_nm(w);
+  int wheel = -1;
+  canopen::DriveFeedback fb;
+  const bool drive_feedback = canopen::decode_drive_feedback(layout, frame, rated, wheel, fb);
+
   if (phase_ == NodePhase::kStartup) {
-    startup_.on_frame(frame, now_us, tx_);
+    if (drive_feedback) {
+      startup_.on_drive_statusword(wheel, fb.statusword, now_us, tx_);
+    } else {
+      startup_.on_frame(frame, now_us, tx_);
+    }
     if (startup_.failed()) {
       fail("start-up failed", startup_.error().node, 0, canopen::to_string(startup_.error().kind));
       return;
@@ -149,11 +160,7 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
   }
 
   if (sync_number_ == 0 || cycle_done_) return;
-  double rated[canopen::kWheelCount];
-  for (int w = 0; w < canopen::kWheelCount; ++w) rated[w] = startup_.rated_torque_nm(w);
-  int wheel = -1;
-  canopen::DriveFeedback fb;
-  if (canopen::decode_drive_feedback(layout, frame, rated, wheel, fb)) {
+  if (drive_feedback) {
     drive_fb_[wheel] = fb;
     feedback_ = static_cast<std::uint8_t>(feedback_ | (1u << wheel));
     if (running_ && canopen::decode_statusword(fb.statusword) != canopen::Cia402State::kOperationEnabled) {

@@ -214,23 +214,30 @@ void StartupSequencer::on_frame(const hal::CanFrame& frame, std::uint64_t now_us
     case StartupPhase::kOperational: {
       int wheel = -1;
       DriveFeedback fb;
-      if (!decode_drive_feedback(config_.layout, frame, rated_torque_nm_, wheel, fb)) return;
-      std::uint16_t cw = 0;
-      if (progress_.phase == StartupPhase::kEnableDrives && drive_[wheel].on_statusword(fb.statusword, now_us, cw))
-        sink.send(encode_controlword_rpdo(config_.layout, wheel, cw), hal::kNoTxDeadline);  // repeated on no progress
-      if (progress_.phase == StartupPhase::kOperational) {
-        drive_[wheel].on_statusword(fb.statusword, now_us, cw);  // state tracking only
-        return;
-      }
-      std::uint8_t enabled = 0;
-      for (const Cia402Master& d : drive_) enabled = static_cast<std::uint8_t>(enabled + (d.reached() ? 1 : 0));
-      progress_.nodes_done = enabled;
-      if (enabled == kWheelCount) progress_.phase = StartupPhase::kOperational;
+      if (decode_drive_feedback(config_.layout, frame, rated_torque_nm_, wheel, fb))
+        on_drive_statusword(wheel, fb.statusword, now_us, sink);
       return;
     }
     default:
       return;
   }
+}
+
+void StartupSequencer::on_drive_statusword(int wheel, std::uint16_t statusword, std::uint64_t now_us,
+                                           FrameSink& sink) {
+  if (wheel < 0 || wheel >= kWheelCount) return;
+  if (progress_.phase != StartupPhase::kEnableDrives && progress_.phase != StartupPhase::kOperational) return;
+  std::uint16_t cw = 0;
+  if (progress_.phase == StartupPhase::kOperational) {
+    drive_[wheel].on_statusword(statusword, now_us, cw);  // state tracking only
+    return;
+  }
+  if (drive_[wheel].on_statusword(statusword, now_us, cw))
+    sink.send(encode_controlword_rpdo(config_.layout, wheel, cw), hal::kNoTxDeadline);  // repeated on no progress
+  std::uint8_t enabled = 0;
+  for (const Cia402Master& d : drive_) enabled = static_cast<std::uint8_t>(enabled + (d.reached() ? 1 : 0));
+  progress_.nodes_done = enabled;
+  if (enabled == kWheelCount) progress_.phase = StartupPhase::kOperational;
 }
 
 void StartupSequencer::process(std::uint64_t now_us, FrameSink& sink) {

@@ -89,8 +89,11 @@ class StartupSequencer {
 
   /// Sends NMT reset communication to all nodes and waits for the boot-ups.
   void start(std::uint64_t now_us, FrameSink& sink);
-  /// Feeds every received frame.
+  /// Feeds every received frame (a drive's TPDO1 is decoded and passed to on_drive_statusword()).
   void on_frame(const hal::CanFrame& frame, std::uint64_t now_us, FrameSink& sink);
+  /// The statusword of drive `wheel` from its TPDO1, for a caller that has decoded the frame already
+  /// (the control node): the same as on_frame() with that frame. Used from the enable phase on.
+  void on_drive_statusword(int wheel, std::uint16_t statusword, std::uint64_t now_us, FrameSink& sink);
   /// Timeouts; call at least once per control period.
   void process(std::uint64_t now_us, FrameSink& sink);
 

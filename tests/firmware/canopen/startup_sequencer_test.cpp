@@ -209,6 +209,19 @@ TEST(Startup, ScriptBuildersReportAScriptTooSmall) {
   CHECK(kStartupScriptCapacity >= 34);
 }
 
+TEST(Startup, DriveStatuswordCountsOnlyFromTheEnablePhase) {
+  StartupSequencer seq(config);
+  FrameBuffer<4> out;
+  seq.on_drive_statusword(0, 0x0040, now, out);  // idle
+  seq.start(now, out);
+  CHECK_EQUAL(1u, out.size());  // NMT reset communication
+  seq.on_drive_statusword(0, 0x0040, now, out);  // waiting for boot-ups: no controlword yet
+  seq.on_drive_statusword(-1, 0x0040, now, out);
+  seq.on_drive_statusword(4, 0x0040, now, out);
+  CHECK_EQUAL(1u, out.size());
+  CHECK(seq.phase() == StartupPhase::kWaitBootUp);
+}
+
 TEST(Startup, PowerOnToOperationEnabled) {
   StartupSequencer seq(config);
   seq.start(now, bus);

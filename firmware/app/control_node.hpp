@@ -136,6 +136,7 @@ class ControlNode {
   /// lock-step host must deliver frames, not advance time.
   bool awaiting() const;
 
+  const ControlNodeConfig& config() const { return config_; }
   const NodeCounters& counters() const { return counters_; }
   const canopen::StartupSequencer& startup() const { return startup_; }
   const canopen::SyncProducer& sync() const { return sync_; }

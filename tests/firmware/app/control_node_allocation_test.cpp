@@ -1,17 +1,21 @@
 // The control node's running cycle (SYNC out, feedback in, controller step, targets out) performs no heap
 // allocation: malloc/calloc/realloc of this executable are interposed and counted while 500 cycles run
-// with the IOL controller; a fixed-capacity sink collects the frames.
+// with the IOL controller; a fixed-capacity sink collects the frames. The real-time loop allocates
+// nothing either, from start-up to the end of a 500-cycle run (its scripted bus reserves its memory first).
 #include <cstddef>
 #include <cstdlib>
 #include <memory>
 
 #include <Eigen/Core>
 
+#include "app/bus_frame_sink.hpp"
 #include "app/control_node.hpp"
+#include "app/realtime_loop.hpp"
 #include "canopen/301/nmt.hpp"
 #include "canopen/frame_sink.hpp"
 #include "canopen/robot_bus_layout.hpp"
 #include "control/iol_controller.hpp"
+#include "loop_test_support.hpp"
 #include "support/allocation_counter.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -39,14 +43,18 @@ CanFrame sdo_reply(const CanFrame& req) {
 
 }  // namespace
 
-TEST_GROUP(ControlNodeAllocation){};
+// The paper's polynomial path and the IOL controller with its default gains.
+TEST_GROUP(ControlNodeAllocation) {
+  trajectory::AnyTrajectory<double> traj;
+  control::IolController<double> iol{control::ControllerModel<double>{}, control::IolGains<double>{}};
+  void setup() override {
+    trajectory::TrajectoryConfig<double> tc;
+    tc.kind = trajectory::TrajectoryKind::kPolynomial;
+    CHECK(traj.init(tc).ok());
+  }
+};
 
 TEST(ControlNodeAllocation, RunningCyclesAllocateNothing) {
-  static trajectory::AnyTrajectory<double> traj;
-  trajectory::TrajectoryConfig<double> tc;
-  tc.kind = trajectory::TrajectoryKind::kPolynomial;
-  CHECK(traj.init(tc).ok());
-  control::IolController<double> iol(control::ControllerModel<double>{}, control::IolGains<double>{});
   app::ControlNodeConfig cfg;
   cfg.cycles = 100000;
   Peer peer;
@@ -95,4 +103,28 @@ TEST(ControlNodeAllocation, RunningCyclesAllocateNothing) {
     allocations = guard.count();
   }
   CHECK(*p == 3 && allocations >= 1);
+}
+
+TEST(ControlNodeAllocation, RealtimeLoopAllocatesNothing) {
+  app::ControlNodeConfig cfg;
+  cfg.cycles = 500;
+  test::FakeClock clock;
+  test::ScriptedBus bus(clock);
+  test::ScriptedRobot robot;
+  bus.set_peer(&robot);
+  app::BusFrameSink sink(bus);
+  static app::ControlNode node(cfg, model::VehicleParams<double>{}, traj, iol, sink);
+  static app::RealtimeStats stats;
+  const app::RealtimeLoopConfig loop_cfg;
+  long allocations = 0;
+  app::RealtimeOutcome outcome;
+  {
+    test::AllocationGuard guard;
+    outcome = app::run_realtime(node, bus, clock, loop_cfg, &stats);
+    allocations = guard.count();
+  }
+  CHECK(outcome == app::RealtimeOutcome::kFinished);
+  CHECK_EQUAL(501u, node.counters().cycles);
+  CHECK_EQUAL(500u, stats.cycle_latency.count());
+  LONGS_EQUAL(0, allocations);
 }

@@ -1,0 +1,113 @@
+#include "app/realtime_loop.hpp"
+
+namespace skid::app {
+
+config::ConfigError RealtimeLoopConfig::check() const {
+  if (max_frames_per_wakeup == 0) return {"max_frames_per_wakeup", ">= 1"};
+  return {};
+}
+
+std::uint32_t RealtimeLoopConfig::bin_us(std::uint32_t period_us) const {
+  if (histogram_bin_us != 0) return histogram_bin_us;
+  const std::uint64_t span = 8ull * period_us;
+  const std::uint64_t bin = (span + DurationHistogram::kBins - 1) / DurationHistogram::kBins;
+  return bin == 0 ? 1 : static_cast<std::uint32_t>(bin);
+}
+
+void RealtimeStats::reset(std::uint32_t bin_us) {
+  sync_jitter.reset(bin_us);
+  cycle_latency.reset(bin_us);
+  overruns = deadline_misses = waits = frames = deadlines_with_backlog = budget_exhausted = 0;
+}
+
+namespace {
+
+class Loop {
+ public:
+  Loop(ControlNode& node, hal::CanBus& bus, hal::Clock& clock, const RealtimeLoopConfig& config, RealtimeStats& stats)
+      : node_(node), bus_(bus), clock_(clock), config_(config), stats_(stats),
+        period_us_(node.config().period_us) {}
+
+  RealtimeOutcome run() {
+    stats_.reset(config_.bin_us(period_us_));
+    node_.start(clock_.now_us());
+    while (node_.active()) {
+      node_.on_bus_state(bus_.state(), clock_.now_us());
+      if (!node_.active()) break;
+      const std::uint64_t due = node_.next_deadline_us();
+      const std::uint64_t now = clock_.now_us();
+      if (now >= due) {
+        on_deadline(due, now);
+        continue;
+      }
+      if (!holding_) {
+        ++stats_.waits;
+        if (!bus_.wait_receive(due - now)) continue;  // the deadline came (or a spurious wake-up)
+      }
+      hand_over_frames(due);
+    }
+    return node_.phase() == NodePhase::kFinished ? RealtimeOutcome::kFinished : RealtimeOutcome::kNodeFailed;
+  }
+
+ private:
+  void on_deadline(std::uint64_t due, std::uint64_t now) {
+    if (holding_) ++stats_.deadlines_with_backlog;
+    const std::uint64_t syncs = node_.counters().syncs_sent;
+    node_.on_time(now);
+    if (node_.counters().syncs_sent == syncs) return;
+    const std::uint64_t late_us = node_.last_sync_us() - due;  // a SYNC is sent at its grid time or after
+    stats_.sync_jitter.add(late_us);
+    if (late_us > config_.deadline_slack_us) ++stats_.deadline_misses;
+  }
+
+  // Up to max_frames_per_wakeup frames, never past the deadline: the clock is read after each receive,
+  // and a frame received when the deadline has come is held for after it. A used-up budget with more
+  // frames queued also leaves one frame held, so that the next deadline knows a backlog is waiting.
+  void hand_over_frames(std::uint64_t due) {
+    for (std::uint32_t handed = 0; node_.active(); ++handed) {
+      if (!holding_) {
+        std::uint64_t receive_us = 0;
+        if (!bus_.receive(held_, receive_us)) return;
+        holding_ = true;
+      }
+      if (handed == config_.max_frames_per_wakeup) {
+        ++stats_.budget_exhausted;
+        return;
+      }
+      const std::uint64_t now = clock_.now_us();
+      if (now >= due) return;
+      holding_ = false;
+      deliver(held_, now);
+    }
+  }
+
+  void deliver(const hal::CanFrame& f, std::uint64_t now) {
+    const std::uint64_t targets = node_.counters().targets_sent;
+    node_.on_frame(f, now);
+    ++stats_.frames;
+    if (node_.counters().targets_sent == targets) return;
+    const std::uint64_t latency_us = node_.last_targets_us() - node_.last_sync_us();
+    stats_.cycle_latency.add(latency_us);
+    if (latency_us > period_us_) ++stats_.overruns;
+  }
+
+  ControlNode& node_;
+  hal::CanBus& bus_;
+  hal::Clock& clock_;
+  const RealtimeLoopConfig& config_;
+  RealtimeStats& stats_;
+  const std::uint32_t period_us_;
+  hal::CanFrame held_{};
+  bool holding_ = false;
+};
+
+}  // namespace
+
+RealtimeOutcome run_realtime(ControlNode& node, hal::CanBus& bus, hal::Clock& clock, const RealtimeLoopConfig& config,
+                             RealtimeStats* stats) {
+  if (stats != nullptr) return Loop(node, bus, clock, config, *stats).run();
+  RealtimeStats local;
+  return Loop(node, bus, clock, config, local).run();
+}
+
+}  // namespace skid::app

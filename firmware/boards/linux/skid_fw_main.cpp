@@ -6,10 +6,9 @@
 //           [--max-missing N]  (cycles in a row without complete feedback before the run fails; default 3)
 //
 // Start-up (this file) may allocate: the scenario is read with the host's parser, the controller built,
-// the CSV file opened. The loop itself is app::run_lockstep (lock-step) or the real-time loop below.
+// the CSV file opened. The loop itself is app::run_lockstep (lock-step) or app::run_realtime.
 #include <sys/stat.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cerrno>
 #include <cmath>
@@ -18,10 +17,10 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "app/control_node.hpp"
 #include "app/lockstep_loop.hpp"
+#include "app/realtime_loop.hpp"
 #include "apps/firmware_csv.hpp"
 #include "hal/linux/posix_clock.hpp"
 #include "hal/linux/realtime.hpp"
@@ -45,42 +44,15 @@ int usage_error(const std::string& msg) {
   return 2;
 }
 
-/// Records when SYNC and targets leave (real-time statistics).
-class TimedSink final : public canopen::FrameSink {
- public:
-  TimedSink(hal::CanBus& bus, const hal::Clock& clock, std::uint32_t sync_id, std::uint32_t target_id)
-      : bus_(bus), clock_(clock), sync_id_(sync_id), target_id_(target_id) {}
-  bool send(const hal::CanFrame& f, std::uint64_t tx_deadline_us) override {
-    if (f.identifier() == sync_id_) sync_sent_us = clock_.now_us(), sync_sent = true;
-    if (f.identifier() == target_id_) target_sent_us = clock_.now_us(), target_sent = true;
-    if (bus_.send(f, tx_deadline_us) == hal::CanSendResult::kQueued) return true;
-    ++refused;
-    return false;
-  }
-  std::uint64_t sync_sent_us = 0, target_sent_us = 0, refused = 0;
-  bool sync_sent = false, target_sent = false;
-
- private:
-  hal::CanBus& bus_;
-  const hal::Clock& clock_;
-  std::uint32_t sync_id_, target_id_;
-};
-
-double percentile(std::vector<std::int64_t> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t i = static_cast<std::size_t>(std::llround(p / 100.0 * static_cast<double>(v.size() - 1)));
-  return static_cast<double>(v[i]);
-}
-
-void print_stats(const char* what, const std::vector<std::int64_t>& v) {
-  if (v.empty()) {
+void print_stats(const char* what, const app::DurationHistogram& h) {
+  if (h.count() == 0) {
     std::printf("  %-26s no samples\n", what);
     return;
   }
-  std::printf("  %-26s n %zu  min %.0f  p50 %.0f  p90 %.0f  p99 %.0f  p99.9 %.0f  max %.0f us\n", what, v.size(),
-              percentile(v, 0), percentile(v, 50), percentile(v, 90), percentile(v, 99), percentile(v, 99.9),
-              percentile(v, 100));
+  const auto us = [&](std::uint32_t per_mille) { return static_cast<unsigned long long>(h.percentile_us(per_mille)); };
+  std::printf("  %-26s n %llu  min %llu  p50 %llu  p90 %llu  p99 %llu  p99.9 %llu  max %llu  mean %.1f us\n", what,
+              static_cast<unsigned long long>(h.count()), static_cast<unsigned long long>(h.min_us()), us(500), us(900),
+              us(990), us(999), static_cast<unsigned long long>(h.max_us()), h.mean_us());
 }
 
 int run(int argc, char** argv) {
@@ -190,7 +162,7 @@ int run(int argc, char** argv) {
     return 1;
   }
   hal::SocketCanBus& bus = *opened.bus;
-  TimedSink sink(bus, clock, layout.sync_cob_id, layout.target_cob_id);
+  app::BusFrameSink sink(bus);
   app::ControlNode node(config, sc.vehicle, traj, *ctrl, sink);
   if (!out.empty()) node.set_observer(&logger);
 
@@ -200,42 +172,15 @@ int run(int argc, char** argv) {
 
   const auto wall_start = std::chrono::steady_clock::now();
   app::LockstepOutcome outcome = app::LockstepOutcome::kFinished;
-  std::vector<std::int64_t> jitter, latency;
-  std::uint64_t overruns = 0;
+  app::RealtimeLoopConfig loop_config;
+  loop_config.deadline_slack_us = config.period_us / 10;
+  app::RealtimeStats rt;
   if (!realtime) {
     outcome = app::run_lockstep(node, bus, lockstep, static_cast<std::uint64_t>(watchdog_s * 1e6));
   } else {
-    jitter.reserve(config.cycles + 1024);
-    latency.reserve(config.cycles + 1024);
-    node.start(clock.now_us());
-    std::uint64_t last_sync = 0;
-    while (node.active()) {
-      const std::uint64_t due = node.next_deadline_us();
-      for (;;) {
-        hal::CanFrame f;
-        std::uint64_t ts = 0;
-        while (node.active() && bus.receive(f, ts)) {
-          sink.target_sent = false;
-          node.on_frame(f, clock.now_us());
-          if (sink.target_sent) {
-            const auto l = static_cast<std::int64_t>(sink.target_sent_us - last_sync);
-            latency.push_back(l);
-            if (l > static_cast<std::int64_t>(config.period_us)) ++overruns;
-          }
-        }
-        const std::uint64_t now = clock.now_us();
-        if (!node.active() || now >= due) break;
-        bus.wait_receive(due - now);  // ppoll() until a frame or the deadline
-      }
-      if (!node.active()) break;
-      sink.sync_sent = false;
-      node.on_time(clock.now_us());
-      if (sink.sync_sent) {
-        jitter.push_back(static_cast<std::int64_t>(sink.sync_sent_us) - static_cast<std::int64_t>(due));
-        last_sync = sink.sync_sent_us;
-      }
-    }
-    outcome = node.phase() == app::NodePhase::kFinished ? app::LockstepOutcome::kFinished : app::LockstepOutcome::kNodeFailed;
+    outcome = app::run_realtime(node, bus, clock, loop_config, &rt) == app::RealtimeOutcome::kFinished
+                  ? app::LockstepOutcome::kFinished
+                  : app::LockstepOutcome::kNodeFailed;
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (!out.empty() && !csv.close()) {
@@ -251,6 +196,10 @@ int run(int argc, char** argv) {
               static_cast<unsigned long long>(c.late_feedback), static_cast<unsigned long long>(c.missing_feedback),
               static_cast<unsigned long long>(c.emcy), static_cast<unsigned long long>(c.heartbeat_timeouts),
               static_cast<unsigned long long>(c.torque_clamps));
+  std::printf("skid-fw: bus %s; frames refused %llu (%llu past their deadline), error-passive %llu, bus-off %llu\n",
+              hal::to_string(bus.state()), static_cast<unsigned long long>(sink.refused()),
+              static_cast<unsigned long long>(sink.timed_out()), static_cast<unsigned long long>(c.error_passive),
+              static_cast<unsigned long long>(c.bus_off));
   const hal::CanStatistics& bs = bus.statistics();
   const double per_cycle = c.cycles > 0 ? 1.0 / static_cast<double>(c.cycles) : 0.0;
   std::printf("skid-fw: wall time %.3f s, %.0f cycles/s; frames sent %llu, received %llu (%.2f + %.2f per cycle)\n",
@@ -258,12 +207,16 @@ int run(int argc, char** argv) {
               static_cast<unsigned long long>(bs.tx_frames), static_cast<unsigned long long>(bs.rx_frames),
               static_cast<double>(bs.tx_frames) * per_cycle, static_cast<double>(bs.rx_frames) * per_cycle);
   if (realtime) {
-    std::printf("skid-fw: real-time statistics (period %u us):\n", config.period_us);
-    print_stats("SYNC period jitter", jitter);
-    print_stats("cycle latency SYNC->targets", latency);
-    std::printf("  overruns (latency > T) %llu, SYNC periods skipped %llu, bus tx refused %llu\n",
-                static_cast<unsigned long long>(overruns), static_cast<unsigned long long>(node.sync().missed()),
-                static_cast<unsigned long long>(sink.refused));
+    std::printf("skid-fw: real-time statistics (period %u us; percentiles in bins of %u us):\n", config.period_us,
+                rt.sync_jitter.bin_us());
+    print_stats("SYNC period jitter", rt.sync_jitter);
+    print_stats("cycle latency SYNC->targets", rt.cycle_latency);
+    std::printf("  overruns (latency > T) %llu, deadline misses (SYNC > %u us late) %llu, SYNC periods skipped %llu\n",
+                static_cast<unsigned long long>(rt.overruns), loop_config.deadline_slack_us,
+                static_cast<unsigned long long>(rt.deadline_misses), static_cast<unsigned long long>(node.sync().missed()));
+    std::printf("  frames handled %llu, deadlines that found a backlog %llu, frame budgets used up %llu\n",
+                static_cast<unsigned long long>(rt.frames), static_cast<unsigned long long>(rt.deadlines_with_backlog),
+                static_cast<unsigned long long>(rt.budget_exhausted));
   }
   std::fflush(stdout);
   switch (outcome) {

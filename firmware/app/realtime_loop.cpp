@@ -17,7 +17,7 @@ std::uint32_t RealtimeLoopConfig::bin_us(std::uint32_t period_us) const {
 void RealtimeStats::reset(std::uint32_t bin_us) {
   sync_jitter.reset(bin_us);
   cycle_latency.reset(bin_us);
-  overruns = deadline_misses = waits = frames = deadlines_with_backlog = budget_exhausted = 0;
+  overruns = deadline_misses = waits = frames = syncs_with_backlog = budget_exhausted = 0;
 }
 
 namespace {
@@ -51,13 +51,13 @@ class Loop {
 
  private:
   void on_deadline(std::uint64_t due, std::uint64_t now) {
-    if (holding_) ++stats_.deadlines_with_backlog;
     const std::uint64_t syncs = node_.counters().syncs_sent;
     node_.on_time(now);
-    if (node_.counters().syncs_sent == syncs) return;
+    if (node_.counters().syncs_sent == syncs) return;  // a start-up poll, or the node stopped
     const std::uint64_t late_us = node_.last_sync_us() - due;  // a SYNC is sent at its grid time or after
     stats_.sync_jitter.add(late_us);
     if (late_us > config_.deadline_slack_us) ++stats_.deadline_misses;
+    if (holding_) ++stats_.syncs_with_backlog;
   }
 
   // Up to max_frames_per_wakeup frames, never past the deadline: the clock is read after each receive,

@@ -14,8 +14,8 @@
 //                          are queued, one is held the same way and the loop goes round (bus state,
 //                          deadline) before it goes on.
 // The loop therefore never drains the receive queue past a deadline: however many frames arrive, the
-// SYNC goes out at its time (late by at most one receive), and a flood shows as deadlines that found a
-// backlog and as exhausted budgets, and at the node as late or missing feedback. Frames are stamped with the time the
+// SYNC goes out at its time (late by at most one receive), and a flood shows as SYNCs sent with a
+// backlog waiting and as exhausted budgets, and at the node as late or missing feedback. Frames are stamped with the time the
 // node handles them, not the kernel's receive time: lateness is judged on when the node could act.
 //
 // Statistics (RealtimeStats) are kept without allocation: the SYNC jitter (send time minus its grid
@@ -55,8 +55,9 @@ struct RealtimeStats {
   std::uint64_t deadline_misses = 0; ///< SYNCs sent more than deadline_slack_us after their grid time
   std::uint64_t waits = 0;           ///< bus.wait_receive() calls
   std::uint64_t frames = 0;          ///< frames handed to the node
-  /// Deadlines that came while a received frame waited to be handed over (a burst or a flood).
-  std::uint64_t deadlines_with_backlog = 0;
+  /// SYNCs sent while a received frame waited to be handed over (a burst or a flood held back by the
+  /// deadline).
+  std::uint64_t syncs_with_backlog = 0;
   /// Wake-ups that handed over max_frames_per_wakeup frames with more frames queued.
   std::uint64_t budget_exhausted = 0;
 

@@ -214,8 +214,8 @@ int run(int argc, char** argv) {
     std::printf("  overruns (latency > T) %llu, deadline misses (SYNC > %u us late) %llu, SYNC periods skipped %llu\n",
                 static_cast<unsigned long long>(rt.overruns), loop_config.deadline_slack_us,
                 static_cast<unsigned long long>(rt.deadline_misses), static_cast<unsigned long long>(node.sync().missed()));
-    std::printf("  frames handled %llu, deadlines that found a backlog %llu, frame budgets used up %llu\n",
-                static_cast<unsigned long long>(rt.frames), static_cast<unsigned long long>(rt.deadlines_with_backlog),
+    std::printf("  frames handled %llu, SYNCs sent with frames waiting %llu, frame budgets used up %llu\n",
+                static_cast<unsigned long long>(rt.frames), static_cast<unsigned long long>(rt.syncs_with_backlog),
                 static_cast<unsigned long long>(rt.budget_exhausted));
   }
   std::fflush(stdout);

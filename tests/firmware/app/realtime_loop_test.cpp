@@ -75,7 +75,7 @@ TEST(RealtimeLoop, NormalCyclesHaveTheHandComputedLatencyAndNoJitter) {
   DOUBLES_EQUAL(200.0, stats.cycle_latency.mean_us(), 0.0);
   CHECK_EQUAL(0u, stats.overruns);
   CHECK_EQUAL(0u, stats.deadline_misses);
-  CHECK_EQUAL(0u, stats.deadlines_with_backlog);
+  CHECK_EQUAL(0u, stats.syncs_with_backlog);
   CHECK_EQUAL(0u, stats.budget_exhausted);
   CHECK_EQUAL(bus.received(), stats.frames);  // every frame reached the node
   CHECK_EQUAL(0u, bus.pending());
@@ -175,7 +175,7 @@ TEST(RealtimeLoop, AFrameThatTakesLongerThanTheSlackIsADeadlineMiss) {
   check_sync_on_grid(5, 250);
   check_sync_on_grid(6);
   CHECK_EQUAL(1u, stats.deadline_misses);
-  CHECK_EQUAL(1u, stats.deadlines_with_backlog);
+  CHECK_EQUAL(1u, stats.syncs_with_backlog);
   CHECK_EQUAL(250u, stats.sync_jitter.max_us());
   CHECK_EQUAL(bus.received(), stats.frames);  // the held frame was handed over too
   CHECK_EQUAL(0u, node->counters().late_feedback);
@@ -204,7 +204,7 @@ TEST(RealtimeLoop, AFloodCannotHoldBackTheSync) {
   CHECK_EQUAL(0u, stats.deadline_misses);
   // Queued at SYNC 4, 5, 6, 7 (t3 + 2, 4, 6, 8 ms): 171 - 113 = 58, 371 - 246 = 125, 571 - 380 = 191,
   // 600 - 513 = 87 flood frames (arrived - received); by SYNC 8 the queue is empty.
-  CHECK_EQUAL(4u, stats.deadlines_with_backlog);
+  CHECK_EQUAL(4u, stats.syncs_with_backlog);
   CHECK(stats.budget_exhausted > 0);
   // SYNC 4's feedback waits behind some 64 frames (about 1 ms): late; SYNC 5's behind some 131: missing.
   CHECK(node->counters().late_feedback >= 1);

@@ -16,7 +16,7 @@ function(skid_add_test name)
   endif()
 endfunction()
 
-foreach(_dir firmware hal sim_host tools)
+foreach(_dir firmware hal sim_host tools docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_dir}/CMakeLists.txt)
     add_subdirectory(${_dir})
   endif()

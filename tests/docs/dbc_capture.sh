@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# docs/skid.dbc against a capture: skid-fw + skid-plant (lock-step) run a shortened paper-poly over vcan
+# while candump -L records the bus; decode_capture.py decodes the capture with canmatrix (Debian
+# python3-canmatrix, an independent DBC library) and compares it with skid-fw's control CSV.
+#   dbc_capture.sh SKID_FW SKID_PLANT SCENARIO_YAML DBC DURATION_S
+set -euo pipefail
+fw=$1 plant=$2 src=$3 dbc=$4 duration=$5
+here=$(cd "$(dirname "$0")" && pwd)
+iface="${SKID_VCAN_IFACE:-vcan0}"
+work=$(mktemp -d "${TMPDIR:-/tmp}/dbc_capture.XXXXXX")
+trap '[[ -n ${dump_pid:-} ]] && kill "$dump_pid" 2>/dev/null; rm -rf "$work"' EXIT
+
+py=
+for p in python3 /usr/bin/python3; do
+  if command -v "$p" >/dev/null && "$p" -c 'import canmatrix.formats' 2>/dev/null; then py=$p; break; fi
+done
+[[ -n $py ]] || { echo "dbc_capture: no python3 with canmatrix (Debian python3-canmatrix, tools/install-deps)" >&2; exit 1; }
+
+name=$(sed -n 's/^name: *//p' "$src")
+scenario="$work/$name.yaml"
+# One CSV row per cycle (log_period_s = T = 1 / rate_hz).
+rate=$(sed -n 's/.*rate_hz: *\([0-9.e+]*\).*/\1/p' "$src" | head -1)
+period=$(awk -v r="$rate" 'BEGIN { printf "%.6g", 1 / r }')
+sed -e "s/^duration_s:.*/duration_s: $duration/" -e "s/rms_window_s: *\[[^]]*\]/rms_window_s: [0, $duration]/" \
+    -e "s/log_period_s: *[0-9.e+-]*/log_period_s: $period/" "$src" > "$scenario"
+grep -q "log_period_s: $period" "$scenario" || { echo "dbc_capture: could not set log_period_s" >&2; exit 1; }
+
+# Start candump and wait until it records (a marker frame 0x7FF, not part of the protocol, is dropped).
+candump -L "$iface" > "$work/capture.log" &
+dump_pid=$!
+for _ in $(seq 1 300); do
+  cansend "$iface" 7FF#00
+  grep -q " 7FF#00" "$work/capture.log" && break
+  sleep 0.1
+done
+grep -q " 7FF#00" "$work/capture.log" || { echo "dbc_capture: candump records nothing" >&2; exit 1; }
+
+"$here/../sim_host/apps/hil_pair.sh" "$fw" "$plant" "$scenario" iol "$work/run" > "$work/pair.log" 2>&1 || { cat "$work/pair.log"; exit 1; }
+sleep 0.5  # let candump write the last frames
+kill "$dump_pid"
+wait "$dump_pid" 2>/dev/null || true
+dump_pid=
+"$py" "$here/decode_capture.py" "$dbc" "$work/capture.log" "$work/run/${name}_iol_firmware.control.csv" 7FF 2>&1 | grep -v "is not supported$"
+exit "${PIPESTATUS[0]}"

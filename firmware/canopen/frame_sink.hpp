@@ -1,7 +1,8 @@
 // How the CANopen layer emits frames. Every service takes a FrameSink& and calls send() for each frame
 // it produces, in order, synchronously; nothing is queued inside the services. Each frame carries a
-// transmit deadline: the absolute time on the firmware clock after which it is stale and must not go
-// out (a torque target once the next SYNC is due), or hal::kNoTxDeadline. app::BusFrameSink forwards
+// transmit deadline: the absolute time on the clock the bus checks it against (the firmware clock) after
+// which it is stale and must not go out (a torque target once the next SYNC is due), or
+// hal::kNoTxDeadline; a service whose time base is not that clock passes hal::kNoTxDeadline. app::BusFrameSink forwards
 // frame and deadline to hal::CanBus::send(); a test records them (FrameBuffer, or a sink of its own).
 #pragma once
 

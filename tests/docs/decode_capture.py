@@ -2,6 +2,7 @@
 """Decodes a candump -L capture of a skid-fw + skid-plant run with docs/skid.dbc through canmatrix (an
 independent DBC library) and checks it against the firmware's control CSV:
   - every frame on the bus is a message of the DBC, with the DBC's length (except the readiness marker);
+  - every node's periodic heartbeat is on the bus (not only its boot-up);
   - the rated torque is the value the drives answered for 0x6076 (SDO upload, from the DBC's SDO signals);
   - the run starts at the first SYNC after which the four DriveFeedback statuswords show operation
     enabled; for each CSV row i (one row per cycle), the LocalizationPose / LocalizationTwist after SYNC
@@ -53,6 +54,12 @@ def main():
         fail("frames the DBC does not know: " + ", ".join("0x%03X (%d)" % kv for kv in sorted(unknown.items())))
     names = {name for _, name, _ in decoded}
     print("decode_capture: %d frames, all %d identifiers in the DBC: %s" % (len(decoded), len(names), " ".join(sorted(names))))
+
+    # Every node's heartbeat producer (0x1017 = 100 ms) is heard, not only its boot-up (state 0).
+    for node in (1, 2, 3, 4, 16):
+        beats = [v for _, name, v in decoded if name == "Heartbeat%d" % node and int(v["NmtState%d" % node]) != 0]
+        if not beats:
+            fail("no heartbeat (other than the boot-up) from node %d" % node)
 
     rated = {}
     for cob, name, v in decoded:

@@ -19,12 +19,13 @@ class HeartbeatProducer {
   void start(std::uint64_t now_us) { next_us_ = now_us + period_us_; }
 
   /// Sends the heartbeat (with the current NMT state) when due; returns the number of frames offered
-  /// (0 or 1). Missed periods are not made up: the next one is due a whole period later. Its transmit
-  /// deadline is that next one (a heartbeat is stale once the next is due).
+  /// (0 or 1). Missed periods are not made up: the next one is due a whole period later. No transmit
+  /// deadline: now_us is the producer's own time base, which need not be the bus's clock (the emulated
+  /// nodes count SYNCs), so a deadline computed from it could pass on the bus at once.
   int process(std::uint64_t now_us, NmtState state, FrameSink& sink) {
     if (period_us_ == 0 || now_us < next_us_) return 0;
+    sink.send(encode_heartbeat(node_, state), hal::kNoTxDeadline);
     while (next_us_ <= now_us) next_us_ += period_us_;
-    sink.send(encode_heartbeat(node_, state), next_us_);
     return 1;
   }
 

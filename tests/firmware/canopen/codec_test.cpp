@@ -188,15 +188,16 @@ TEST(Heartbeat, ProducerPeriod) {
   CHECK(out[0] == frame(0x703, 1, {0x05}));
 }
 
-TEST(Heartbeat, ProducerDeadlineIsTheNextHeartbeat) {
+TEST(Heartbeat, ProducerSendsWithoutDeadlineAndDoesNotMakeUpMissedPeriods) {
   HeartbeatProducer p;
   p.configure(3, 100);
   p.start(0);
   DeadlineLog log;
   CHECK_EQUAL(1, p.process(100000, NmtState::kOperational, log));
   CHECK_EQUAL(1, p.process(350000, NmtState::kOperational, log));  // late: 200 ms missed, not made up
-  CHECK_EQUAL(200000u, log.deadlines[0]);
-  CHECK_EQUAL(400000u, log.deadlines[1]);
+  CHECK_EQUAL(2, log.n);
+  CHECK_EQUAL(skid::hal::kNoTxDeadline, log.deadlines[0]);
+  CHECK_EQUAL(skid::hal::kNoTxDeadline, log.deadlines[1]);
   CHECK_EQUAL(400000u, p.next_due_us());
 }
 

@@ -87,9 +87,10 @@ ControlNode::ControlNode(const ControlNodeConfig& config, const model::VehiclePa
 }
 
 void ControlNode::start(std::uint64_t now_us) {
-  now_us_ = now_us;
+  poll_us_ = now_us;
   counters_ = NodeCounters{};
   bus_state_ = hal::CanBusState::kErrorActive;  // a bus still bus-off fails at the loop's next report
+  bus_state_since_us_ = now_us;
   reason_[0] = '\0';
   running_ = false;
   sync_number_ = 0;
@@ -110,7 +111,7 @@ void ControlNode::start(std::uint64_t now_us) {
 
 std::uint64_t ControlNode::next_deadline_us() const {
   if (sync_.running()) return sync_.next_due_us();
-  return now_us_ + 1000;  // start-up timeouts are checked every millisecond
+  return poll_us_ + kStartupPollUs;
 }
 
 bool ControlNode::awaiting() const {
@@ -123,7 +124,6 @@ bool ControlNode::awaiting() const {
 }
 
 void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
-  now_us_ = now_us;
   if (!active()) return;
   const auto& layout = config_.startup.layout;
 
@@ -192,7 +192,7 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
 }
 
 void ControlNode::on_time(std::uint64_t now_us) {
-  now_us_ = now_us;
+  poll_us_ = now_us;
   if (!active()) return;
   if (phase_ == NodePhase::kStartup) {
     startup_.process(now_us, tx_);
@@ -219,7 +219,7 @@ void ControlNode::on_time(std::uint64_t now_us) {
 void ControlNode::on_bus_state(hal::CanBusState state, std::uint64_t now_us) {
   if (state == bus_state_) return;
   bus_state_ = state;
-  now_us_ = now_us;
+  bus_state_since_us_ = now_us;
   if (state == hal::CanBusState::kErrorPassive) ++counters_.error_passive;
   if (state == hal::CanBusState::kBusOff) {
     ++counters_.bus_off;

@@ -106,6 +106,7 @@ struct NodeCounters {
 class ControlNode {
  public:
   static constexpr std::size_t kReasonCapacity = 160;
+  static constexpr std::uint64_t kStartupPollUs = 1000;  ///< start-up timeouts are checked every millisecond
 
   ControlNode(const ControlNodeConfig& config, const model::VehicleParams<double>& vehicle,
               const trajectory::AnyTrajectory<double>& trajectory, control::TrackingController<double>& controller,
@@ -126,11 +127,13 @@ class ControlNode {
   /// (heartbeat consumer, 0x6007) stops them; the node does not retry. Entering error-passive is counted.
   void on_bus_state(hal::CanBusState state, std::uint64_t now_us);
   hal::CanBusState bus_state() const { return bus_state_; }
+  std::uint64_t bus_state_since_us() const { return bus_state_since_us_; }  ///< when it was first reported
 
   NodePhase phase() const { return phase_; }
   bool active() const { return phase_ == NodePhase::kStartup || phase_ == NodePhase::kRunning; }
   const char* reason() const { return reason_; }  ///< why kFailed ("" otherwise)
-  /// When on_time() must be called next: the next SYNC while SYNC runs, else now + poll period.
+  /// When on_time() must be called next: the next SYNC while SYNC runs, else kStartupPollUs after the last
+  /// on_time() (frames do not move it, so that they cannot postpone the start-up timeouts).
   std::uint64_t next_deadline_us() const;
   /// True while a response is outstanding (boot-ups, an SDO reply, the current SYNC's feedback): a
   /// lock-step host must deliver frames, not advance time.
@@ -184,10 +187,11 @@ class ControlNode {
 
   NodePhase phase_ = NodePhase::kIdle;
   hal::CanBusState bus_state_ = hal::CanBusState::kErrorActive;
+  std::uint64_t bus_state_since_us_ = 0;
   char reason_[kReasonCapacity] = {};
   NodeCounters counters_;
   TxPort tx_;
-  std::uint64_t now_us_ = 0;
+  std::uint64_t poll_us_ = 0;  ///< the last on_time() (or start()): start-up polls follow it, not the frames
 
   // per-SYNC feedback
   std::uint64_t sync_number_ = 0;   ///< SYNCs sent (the current one's number)

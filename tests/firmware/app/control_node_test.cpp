@@ -373,8 +373,10 @@ TEST(ControlNode, BusOffWhileRunningFailsAndTheRefusedStopFramesAreCounted) {
   node->on_bus_state(hal::CanBusState::kErrorPassive, now);
   node->on_bus_state(hal::CanBusState::kErrorPassive, now);  // still passive: counted once
   node->on_bus_state(hal::CanBusState::kErrorActive, now);
-  node->on_bus_state(hal::CanBusState::kErrorPassive, now);
+  node->on_bus_state(hal::CanBusState::kErrorPassive, now + 7);
+  node->on_bus_state(hal::CanBusState::kErrorPassive, now + 9);
   CHECK_EQUAL(2u, node->counters().error_passive);
+  CHECK_EQUAL(now + 7, node->bus_state_since_us());
   CHECK(node->phase() == app::NodePhase::kRunning);
   sync_now();
   const std::size_t before = sink.frames.size();

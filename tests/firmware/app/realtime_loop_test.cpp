@@ -244,6 +244,26 @@ TEST(RealtimeLoop, BusOffFailsTheNodeAndErrorPassiveIsCounted) {
   }
 }
 
+TEST(RealtimeLoop, FramesDuringStartUpDoNotPostponeItsTimeouts) {
+  // Node 3 never boots, and from 300 us on a frame the node ignores arrives every 500 us for 3 s. The
+  // start-up polls stay on their 1 ms grid from start(), so the 2 s boot-up timeout fires at the first poll
+  // after start + 2 s, not after the frames stop.
+  struct NoBoot final : test::ScriptedRobot {
+    void on_sent(const CanFrame& f, std::uint64_t t, test::ScriptedBus& b) override {
+      if (f.identifier() != 0x000 || f.data[0] != 0x82) return;
+      for (std::uint8_t n : {std::uint8_t{1}, std::uint8_t{2}, std::uint8_t{4}, std::uint8_t{16}}) b.arrive(t + 100, canopen::encode_boot_up(n));
+      for (std::uint64_t i = 0; i < 6000; ++i) b.arrive(t + 300 + 500 * i, CanFrame::standard(0x123, 0));
+    }
+  } robot_without_node3;
+  bus.set_peer(&robot_without_node3);
+  const std::uint64_t t_start = clock.now_us();
+  CHECK(run_loop() == app::RealtimeOutcome::kNodeFailed);
+  STRCMP_CONTAINS("start-up failed (node 3): no boot-up", node->reason());
+  const std::uint64_t t_fail = bus.sent().back().t_us;  // the NMT stop
+  CHECK(t_fail > t_start + 2000000);
+  CHECK(t_fail <= t_start + 2001000);
+}
+
 TEST(RealtimeLoop, ConfigCheckNamesTheField) {
   loop_cfg.max_frames_per_wakeup = 0;
   STRCMP_EQUAL("max_frames_per_wakeup", loop_cfg.check().field);

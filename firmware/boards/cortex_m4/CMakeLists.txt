@@ -89,8 +89,9 @@ string(JOIN " " _skid_qemu_command_line ${SKID_M4_QEMU_COMMAND})
 find_program(SKID_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_custom_target(mcu-report
   COMMAND ${SKID_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/mcu-report
-    --build-dir ${CMAKE_BINARY_DIR} --image $<TARGET_FILE:skid-m4-replay> --core $<TARGET_FILE:skid_core>
+    --build-dir ${CMAKE_BINARY_DIR} --image $<TARGET_FILE:skid-m4-replay>
+    --core $<TARGET_FILE:skid_trajectory> $<TARGET_FILE:skid_control> $<TARGET_FILE:skid_canopen> $<TARGET_FILE:skid_app>
     --root skid_mcu_control_step --qemu ${_skid_qemu_command_line}
-  DEPENDS skid-m4-replay skid_core
+  DEPENDS skid-m4-replay skid_trajectory skid_control skid_canopen skid_app
   USES_TERMINAL VERBATIM
   COMMENT "Cortex-M4 sizes, stack and instructions per control step")

@@ -25,20 +25,31 @@ sed -e "s/^duration_s:.*/duration_s: $duration/" -e "s/rms_window_s: *\[[^]]*\]/
     -e "s/log_period_s: *[0-9.e+-]*/log_period_s: $period/" "$src" > "$scenario"
 grep -q "log_period_s: $period" "$scenario" || { echo "dbc_capture: could not set log_period_s" >&2; exit 1; }
 
-# Start candump and wait until it records (a marker frame 0x7FF, not part of the protocol, is dropped).
-candump -L "$iface" > "$work/capture.log" &
+# Marker frames 0x7FF (not part of the protocol; the decoder drops them) bracket the run: candump records
+# once the first one shows in the capture, and has written every frame of the run once the second does.
+# A 4 MiB socket buffer (-r) holds a whole run; -d reports drops, which would make the capture incomplete.
+marker() {  # marker DATA: send until it shows in the capture
+  for _ in $(seq 1 600); do
+    cansend "$iface" "7FF#$1"
+    grep -q " 7FF#$1" "$work/capture.log" && return 0
+    sleep 0.1
+  done
+  echo "dbc_capture: candump did not record marker 7FF#$1" >&2
+  return 1
+}
+candump -L -d -r 4194304 "$iface" > "$work/capture.log" &
 dump_pid=$!
-for _ in $(seq 1 300); do
-  cansend "$iface" 7FF#00
-  grep -q " 7FF#00" "$work/capture.log" && break
-  sleep 0.1
-done
-grep -q " 7FF#00" "$work/capture.log" || { echo "dbc_capture: candump records nothing" >&2; exit 1; }
+marker 00
 
 "$here/../sim_host/apps/hil_pair.sh" "$fw" "$plant" "$scenario" iol "$work/run" > "$work/pair.log" 2>&1 || { cat "$work/pair.log"; exit 1; }
-sleep 0.5  # let candump write the last frames
+marker 01
 kill "$dump_pid"
 wait "$dump_pid" 2>/dev/null || true
 dump_pid=
+if grep -q DROPCOUNT "$work/capture.log"; then
+  grep DROPCOUNT "$work/capture.log" >&2
+  echo "dbc_capture: candump lost frames, the capture is incomplete" >&2
+  exit 1
+fi
 "$py" "$here/decode_capture.py" "$dbc" "$work/capture.log" "$work/run/${name}_iol_firmware.control.csv" 7FF 2>&1 | grep -v "is not supported$"
 exit "${PIPESTATUS[0]}"

@@ -22,6 +22,8 @@ void RealtimeStats::reset(std::uint32_t bin_us) {
 
 namespace {
 
+constexpr std::uint64_t kNoDeadline = UINT64_MAX;
+
 class Loop {
  public:
   Loop(ControlNode& node, hal::CanBus& bus, hal::Clock& clock, const RealtimeLoopConfig& config, RealtimeStats& stats)
@@ -37,7 +39,11 @@ class Loop {
       const std::uint64_t due = node_.next_deadline_us();
       const std::uint64_t now = clock_.now_us();
       if (now >= due) {
-        on_deadline(due, now);
+        // Start-up polls (no SYNC yet) only check timeouts: the frames already received go first (at most
+        // the budget), so that a reply that came during a host stall counts before its timeout is checked.
+        if (!node_.sync().running()) hand_over_frames(kNoDeadline);
+        if (!node_.active()) break;
+        on_deadline(due, clock_.now_us());
         continue;
       }
       if (!holding_) {

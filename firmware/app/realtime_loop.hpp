@@ -6,7 +6,9 @@
 //   while the node is active:
 //     tell the node the bus's error state (node.on_bus_state);
 //     due = node.next_deadline_us()            (the next SYNC once SYNC runs; a start-up poll before)
-//     now >= due        -> node.on_time(now)  (sends the SYNC; timeouts)
+//     now >= due        -> node.on_time(now)  (sends the SYNC; timeouts); before a start-up poll (no SYNC
+//                          yet) the frames already received are handed over first, at most
+//                          max_frames_per_wakeup, so that a reply that came during a stall counts
 //     else              -> bus.wait_receive(due - now), then hand at most max_frames_per_wakeup frames
 //                          to node.on_frame(frame, clock.now_us()), reading the clock after each receive:
 //                          a frame taken when the deadline has come is held, on_time() runs first, and

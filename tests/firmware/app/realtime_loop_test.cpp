@@ -264,6 +264,26 @@ TEST(RealtimeLoop, FramesDuringStartUpDoNotPostponeItsTimeouts) {
   CHECK(t_fail <= t_start + 2001000);
 }
 
+TEST(RealtimeLoop, AReplyThatCameDuringAStallCountsBeforeTheStartUpTimeouts) {
+  // The host stalls for 150 ms (a frame that takes that long to receive) 10 us after the first SDO request;
+  // the reply arrives 50 us after the request, during the stall. The poll after the stall hands it over
+  // before it checks the 100 ms SDO timeout, so start-up goes on and the run finishes.
+  struct Stall final : test::ScriptedRobot {
+    bool stalled = false;
+    void on_sent(const CanFrame& f, std::uint64_t t, test::ScriptedBus& b) override {
+      if (!stalled && f.identifier() == 0x601) {
+        stalled = true;
+        b.arrive(t + 10, CanFrame::standard(0x123, 0), 150000);
+      }
+      test::ScriptedRobot::on_sent(f, t, b);
+    }
+  } stalling;
+  bus.set_peer(&stalling);
+  CHECK(run_loop() == app::RealtimeOutcome::kFinished);
+  CHECK_TRUE(stalling.stalled);
+  CHECK_EQUAL(11u, node->counters().cycles);
+}
+
 TEST(RealtimeLoop, ConfigCheckNamesTheField) {
   loop_cfg.max_frames_per_wakeup = 0;
   STRCMP_EQUAL("max_frames_per_wakeup", loop_cfg.check().field);

@@ -15,10 +15,13 @@
 //                          the frame is handed over after it. When the budget is used up and more frames
 //                          are queued, one is held the same way and the loop goes round (bus state,
 //                          deadline) before it goes on.
-// The loop therefore never drains the receive queue past a deadline: however many frames arrive, the
-// SYNC goes out at its time (late by at most one receive), and a flood shows as SYNCs sent with a
-// backlog waiting and as exhausted budgets, and at the node as late or missing feedback. Frames are stamped with the time the
-// node handles them, not the kernel's receive time: lateness is judged on when the node could act.
+// The loop therefore never drains the receive queue past a SYNC deadline: however many frames arrive,
+// the SYNC goes out at its time (late by at most one receive), and a flood shows as SYNCs sent with a
+// backlog waiting and as exhausted budgets, and at the node as late or missing feedback. Frames are
+// stamped with the time the node handles them, not the kernel's receive time: lateness is judged on when
+// the node could act. After a host stall longer than T, the SYNC goes first and the frames that came
+// during the stall count for it (the previous cycle's feedback is missing); a stall longer than a
+// heartbeat timeout ends the run, since the timeout is checked before the heartbeats are handed over.
 //
 // Statistics (RealtimeStats) are kept without allocation: the SYNC jitter (send time minus its grid
 // time), the cycle latency (SYNC sent -> targets sent) as fixed-bin histograms, overruns (latency > T),

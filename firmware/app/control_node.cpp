@@ -1,5 +1,6 @@
 #include "app/control_node.hpp"
 
+#include "canopen/301/cob_id.hpp"
 #include "canopen/301/nmt.hpp"
 #include "model/vehicle_state.hpp"
 
@@ -73,8 +74,8 @@ ControlNode::ControlNode(const ControlNodeConfig& config, const model::VehiclePa
       vehicle_(vehicle),
       trajectory_(trajectory),
       controller_(controller),
-      sink_(sink),
-      startup_(config.startup) {
+      startup_(config.startup),
+      tx_(sink, counters_.tx_refused) {
   canopen::SyncConfig sc;
   sc.cob_id = config_.startup.layout.sync_cob_id;
   sc.period_us = config_.period_us;
@@ -86,8 +87,10 @@ ControlNode::ControlNode(const ControlNodeConfig& config, const model::VehiclePa
 }
 
 void ControlNode::start(std::uint64_t now_us) {
-  now_us_ = now_us;
+  poll_us_ = now_us;
   counters_ = NodeCounters{};
+  bus_state_ = hal::CanBusState::kErrorActive;  // a bus still bus-off fails at the loop's next report
+  bus_state_since_us_ = now_us;
   reason_[0] = '\0';
   running_ = false;
   sync_number_ = 0;
@@ -96,20 +99,19 @@ void ControlNode::start(std::uint64_t now_us) {
   heartbeat_.clear_nodes();
   emcy_.reset();
   theta_.reset();
-  if (!config_.check().ok()) {
-    phase_ = NodePhase::kStartup;
-    const config::ConfigError e = config_.check();
-    fail("invalid configuration: ", 0, 0, e.field);
+  if (const config::ConfigError e = config_.check(); !e.ok()) {
+    phase_ = NodePhase::kStartup;  // active, so that fail() stops the outputs
+    fail("invalid configuration", 0, 0, e.field, e.allowed);
     return;
   }
   phase_ = NodePhase::kStartup;
-  startup_.start(now_us, sink_);
+  startup_.start(now_us, tx_);
   if (startup_.failed()) fail("start-up failed", 0, 0, canopen::to_string(startup_.error().kind));
 }
 
 std::uint64_t ControlNode::next_deadline_us() const {
   if (sync_.running()) return sync_.next_due_us();
-  return now_us_ + 1000;  // start-up timeouts are checked every millisecond
+  return poll_us_ + kStartupPollUs;
 }
 
 bool ControlNode::awaiting() const {
@@ -122,13 +124,12 @@ bool ControlNode::awaiting() const {
 }
 
 void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
-  now_us_ = now_us;
   if (!active()) return;
   const auto& layout = config_.startup.layout;
 
   if (emcy_.on_frame(frame, now_us)) {
     ++counters_.emcy;
-    const std::uint8_t node = static_cast<std::uint8_t>(frame.identifier() - 0x080u);
+    const std::uint8_t node = canopen::node_of(frame.identifier());
     const canopen::EmcyRecord* r = emcy_.record(node);
     if (r != nullptr && r->error_active()) fail("EMCY", node, r->last.error_code, nullptr);
     return;
@@ -138,8 +139,19 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
     if (heartbeat_.on_frame(frame, now_us, &ev)) return;
   }
 
+  // A drive's TPDO1 is decoded once, here: the sequencer's enable phase and the cycle both use it.
+  double rated[canopen::kWheelCount];
+  for (int w = 0; w < canopen::kWheelCount; ++w) rated[w] = startup_.rated_torque_nm(w);
+  int wheel = -1;
+  canopen::DriveFeedback fb;
+  const bool drive_feedback = canopen::decode_drive_feedback(layout, frame, rated, wheel, fb);
+
   if (phase_ == NodePhase::kStartup) {
-    startup_.on_frame(frame, now_us, sink_);
+    if (drive_feedback) {
+      startup_.on_drive_statusword(wheel, fb.statusword, now_us, tx_);
+    } else {
+      startup_.on_frame(frame, now_us, tx_);
+    }
     if (startup_.failed()) {
       fail("start-up failed", startup_.error().node, 0, canopen::to_string(startup_.error().kind));
       return;
@@ -148,11 +160,7 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
   }
 
   if (sync_number_ == 0 || cycle_done_) return;
-  double rated[canopen::kWheelCount];
-  for (int w = 0; w < canopen::kWheelCount; ++w) rated[w] = startup_.rated_torque_nm(w);
-  int wheel = -1;
-  canopen::DriveFeedback fb;
-  if (canopen::decode_drive_feedback(layout, frame, rated, wheel, fb)) {
+  if (drive_feedback) {
     drive_fb_[wheel] = fb;
     feedback_ = static_cast<std::uint8_t>(feedback_ | (1u << wheel));
     if (running_ && canopen::decode_statusword(fb.statusword) != canopen::Cia402State::kOperationEnabled) {
@@ -184,10 +192,10 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
 }
 
 void ControlNode::on_time(std::uint64_t now_us) {
-  now_us_ = now_us;
+  poll_us_ = now_us;
   if (!active()) return;
   if (phase_ == NodePhase::kStartup) {
-    startup_.process(now_us, sink_);
+    startup_.process(now_us, tx_);
     if (startup_.failed()) {
       const canopen::StartupError& e = startup_.error();
       fail("start-up failed", e.node, 0, canopen::to_string(e.kind));
@@ -208,6 +216,17 @@ void ControlNode::on_time(std::uint64_t now_us) {
   if (sync_.running() && now_us >= sync_.next_due_us()) send_sync(now_us);
 }
 
+void ControlNode::on_bus_state(hal::CanBusState state, std::uint64_t now_us) {
+  if (state == bus_state_) return;
+  bus_state_ = state;
+  bus_state_since_us_ = now_us;
+  if (state == hal::CanBusState::kErrorPassive) ++counters_.error_passive;
+  if (state == hal::CanBusState::kBusOff) {
+    ++counters_.bus_off;
+    fail("CAN bus-off", 0, 0, nullptr);
+  }
+}
+
 void ControlNode::send_sync(std::uint64_t now_us) {
   if (sync_number_ > 0 && !cycle_done_) {
     ++counters_.missing_feedback;
@@ -217,7 +236,7 @@ void ControlNode::send_sync(std::uint64_t now_us) {
       return;
     }
   }
-  if (sync_.process(now_us, sink_) == 0) return;
+  if (sync_.process(now_us, tx_) == 0) return;
   ++sync_number_;
   ++counters_.syncs_sent;
   last_sync_us_ = now_us;
@@ -269,7 +288,8 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
   }
   if (r.torque_clamped) ++counters_.torque_clamps;
   const hal::CanFrame f = canopen::encode_torque_targets(layout, torque, rated, &r.torque_saturated);
-  sink_.send(f);
+  tx_.send(f, sync_.next_due_us());  // stale once the next SYNC is due
+  ++counters_.targets_sent;
   last_targets_us_ = now_us;
   std::int16_t permille[canopen::kWheelCount];
   canopen::decode_torque_targets_raw(layout, f, permille);
@@ -279,7 +299,7 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
 
 void ControlNode::send_zero_targets() {
   const std::int16_t zero[canopen::kWheelCount] = {0, 0, 0, 0};
-  sink_.send(canopen::encode_torque_targets_raw(config_.startup.layout, zero));
+  tx_.send(canopen::encode_torque_targets_raw(config_.startup.layout, zero), hal::kNoTxDeadline);
 }
 
 void ControlNode::stop_outputs(bool quick_stop) {
@@ -288,8 +308,8 @@ void ControlNode::stop_outputs(bool quick_stop) {
   send_zero_targets();
   const canopen::Cia402Command c = quick_stop ? canopen::Cia402Command::kQuickStop : canopen::Cia402Command::kDisableVoltage;
   for (int w = 0; w < canopen::kWheelCount; ++w)
-    sink_.send(canopen::encode_controlword(layout, w, canopen::encode_controlword(c)));
-  sink_.send(canopen::encode_nmt(canopen::NmtCommand::kStop, 0));
+    tx_.send(canopen::encode_controlword_rpdo(layout, w, canopen::controlword_of(c)), hal::kNoTxDeadline);
+  tx_.send(canopen::encode_nmt(canopen::NmtCommand::kStop, 0), hal::kNoTxDeadline);
 }
 
 void ControlNode::finish_run() {
@@ -297,13 +317,15 @@ void ControlNode::finish_run() {
   phase_ = NodePhase::kFinished;
 }
 
-void ControlNode::fail(const char* what, std::uint8_t node, std::uint32_t code, const char* detail) {
+void ControlNode::fail(const char* what, std::uint8_t node, std::uint32_t code, const char* detail,
+                       const char* allowed) {
   if (!active()) return;
   Text t(reason_, kReasonCapacity);
   t.str(what);
   if (node != 0) t.str(" (node ").dec(node).str(")");
   if (code != 0) t.str(" code ").hex(code, code > 0xFFFFu ? 8 : 4);
   if (detail != nullptr) t.str(": ").str(detail);
+  if (allowed != nullptr) t.str(" must be ").str(allowed);
   if (running_) t.str(" at cycle ").dec(sync_number_ - k0_sync_);
   if (startup_.failed()) {
     const canopen::StartupError& e = startup_.error();

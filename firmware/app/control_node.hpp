@@ -8,12 +8,17 @@
 //   - on complete feedback of SYNC k (k counted from the run start, the first SYNC at which all four
 //     drives report operation enabled, docs/timing.md): reference = trajectory.sample(t_k), t_k = k T,
 //     u = controller.step(ref, measured, T), u -> side forces -> wheel torques (eq. 9, model/input_map),
-//     clamped to 0x6072, encoded in the shared target RPDO 0x200 and sent;
+//     clamped to 0x6072, encoded in the shared target RPDO 0x200 and sent with the next SYNC's due time
+//     as its transmit deadline (the targets are stale after it); the SYNC's own deadline is the grid
+//     time after it (canopen::SyncProducer); start-up and stop frames have none;
 //   - after `cycles` periods logs the final state (controller evaluated, not stepped), sends zero
 //     targets, disables the drives (CiA 402 disable voltage) and stops all nodes (NMT stop);
 //   - on a fault (heartbeat timeout, EMCY with an error code, a drive leaving operation enabled,
-//     feedback missing for max_missing_cycles cycles in a row, a start-up error) sends zero targets,
-//     quick stop to every drive and NMT stop, and enters kFailed with a reason text.
+//     feedback missing for max_missing_cycles cycles in a row, a start-up error, the CAN controller
+//     bus-off) sends zero targets, quick stop to every drive and NMT stop, and enters kFailed with a
+//     reason text;
+//   - learns the CAN controller's error state from its loop (on_bus_state, every iteration): bus-off
+//     is a fault, entering error-passive is counted.
 // Lock-step hosts advance simulated time only while awaiting() is false (docs/timing.md).
 //
 // Scalar type: the node works in double (the bus codecs of canopen/robot_bus_layout.hpp are double);
@@ -32,6 +37,7 @@
 #include "canopen/startup_sequencer.hpp"
 #include "config/config_error.hpp"
 #include "control/tracking_controller.hpp"
+#include "hal/can_bus.hpp"
 #include "model/input_map.hpp"
 #include "model/vehicle_params.hpp"
 #include "trajectory/any_trajectory.hpp"
@@ -91,11 +97,16 @@ struct NodeCounters {
   std::uint64_t emcy = 0;              ///< EMCY frames received from watched nodes
   std::uint64_t heartbeat_timeouts = 0;
   std::uint64_t torque_clamps = 0;     ///< cycles with a clamped wheel torque
+  std::uint64_t targets_sent = 0;      ///< target frames offered in control cycles (not the stop's zero targets)
+  std::uint64_t tx_refused = 0;        ///< frames of the node the sink refused (deadline passed, bus-off, queue full)
+  std::uint64_t error_passive = 0;     ///< times the CAN controller entered error-passive
+  std::uint64_t bus_off = 0;           ///< times the CAN controller entered bus-off
 };
 
 class ControlNode {
  public:
   static constexpr std::size_t kReasonCapacity = 160;
+  static constexpr std::uint64_t kStartupPollUs = 1000;  ///< start-up timeouts are checked every millisecond
 
   ControlNode(const ControlNodeConfig& config, const model::VehicleParams<double>& vehicle,
               const trajectory::AnyTrajectory<double>& trajectory, control::TrackingController<double>& controller,
@@ -109,16 +120,26 @@ class ControlNode {
   void on_frame(const hal::CanFrame& frame, std::uint64_t now_us);
   /// Time has reached now_us: timeouts, SYNC when due. Call at next_deadline_us() at the latest.
   void on_time(std::uint64_t now_us);
+  /// The CAN controller's error state as the bus reports it (hal::CanBus::state()); the loops call it at
+  /// every iteration. Entering bus-off while active is a fault ("CAN bus-off"): the node offers zero
+  /// targets, quick stop and NMT stop as on every fault, but a bus-off controller refuses them (counted
+  /// in tx_refused), so the drives keep their last targets until their own loss-of-master reaction
+  /// (heartbeat consumer, 0x6007) stops them; the node does not retry. Entering error-passive is counted.
+  void on_bus_state(hal::CanBusState state, std::uint64_t now_us);
+  hal::CanBusState bus_state() const { return bus_state_; }
+  std::uint64_t bus_state_since_us() const { return bus_state_since_us_; }  ///< when it was first reported
 
   NodePhase phase() const { return phase_; }
   bool active() const { return phase_ == NodePhase::kStartup || phase_ == NodePhase::kRunning; }
   const char* reason() const { return reason_; }  ///< why kFailed ("" otherwise)
-  /// When on_time() must be called next: the next SYNC while SYNC runs, else now + poll period.
+  /// When on_time() must be called next: the next SYNC while SYNC runs, else kStartupPollUs after the last
+  /// on_time() (frames do not move it, so that they cannot postpone the start-up timeouts).
   std::uint64_t next_deadline_us() const;
   /// True while a response is outstanding (boot-ups, an SDO reply, the current SYNC's feedback): a
   /// lock-step host must deliver frames, not advance time.
   bool awaiting() const;
 
+  const ControlNodeConfig& config() const { return config_; }
   const NodeCounters& counters() const { return counters_; }
   const canopen::StartupSequencer& startup() const { return startup_; }
   const canopen::SyncProducer& sync() const { return sync_; }
@@ -130,15 +151,32 @@ class ControlNode {
   void send_sync(std::uint64_t now_us);
   void run_cycle(std::uint64_t now_us);
   void finish_run();
-  void fail(const char* what, std::uint8_t node, std::uint32_t code, const char* detail);
+  /// Ends the run: "what (node N) code 0x..: detail must be allowed at cycle k", the parts that are given.
+  void fail(const char* what, std::uint8_t node, std::uint32_t code, const char* detail,
+            const char* allowed = nullptr);
   void stop_outputs(bool quick_stop);
   void send_zero_targets();
+
+  /// Every frame of the node and of its services goes out through this port; a frame the sink refuses
+  /// is counted in NodeCounters::tx_refused.
+  class TxPort final : public canopen::FrameSink {
+   public:
+    TxPort(canopen::FrameSink& sink, std::uint64_t& refused) : sink_(sink), refused_(refused) {}
+    bool send(const hal::CanFrame& frame, std::uint64_t tx_deadline_us) override {
+      if (sink_.send(frame, tx_deadline_us)) return true;
+      ++refused_;
+      return false;
+    }
+
+   private:
+    canopen::FrameSink& sink_;
+    std::uint64_t& refused_;
+  };
 
   ControlNodeConfig config_;
   model::VehicleParams<double> vehicle_;
   const trajectory::AnyTrajectory<double>& trajectory_;
   control::TrackingController<double>& controller_;
-  canopen::FrameSink& sink_;
   CycleObserver* observer_ = nullptr;
 
   canopen::StartupSequencer startup_;
@@ -148,9 +186,12 @@ class ControlNode {
   canopen::ThetaUnwrapper theta_;
 
   NodePhase phase_ = NodePhase::kIdle;
+  hal::CanBusState bus_state_ = hal::CanBusState::kErrorActive;
+  std::uint64_t bus_state_since_us_ = 0;
   char reason_[kReasonCapacity] = {};
   NodeCounters counters_;
-  std::uint64_t now_us_ = 0;
+  TxPort tx_;
+  std::uint64_t poll_us_ = 0;  ///< the last on_time() (or start()): start-up polls follow it, not the frames
 
   // per-SYNC feedback
   std::uint64_t sync_number_ = 0;   ///< SYNCs sent (the current one's number)

@@ -3,6 +3,7 @@
 #include <initializer_list>
 
 #include "canopen/301/cob_id.hpp"
+#include "canopen/301/sync.hpp"
 #include "canopen/bus_load.hpp"
 
 namespace skid::canopen {
@@ -16,7 +17,8 @@ config::ConfigError RobotBusLayout::check() const {
   }
   if (!is_valid_node_id(localization_node)) return {"localization_node", "1..127"};
   if (sync_cob_id == 0 || sync_cob_id > 0x7FF) return {"sync_cob_id", "0x001..0x7FF"};
-  if (sync_counter_overflow == 1 || sync_counter_overflow > 240) return {"sync_counter_overflow", "0 or 2..240"};
+  if (!is_valid_sync_counter_overflow(sync_counter_overflow))
+    return {"sync_counter_overflow", kSyncCounterOverflowAllowed};
   if (position_schedule == PositionSchedule::kStaggered && sync_counter_overflow % 4 != 0)
     return {"sync_counter_overflow", "a multiple of 4 (staggered position frames)"};
   if (target_cob_id == 0 || target_cob_id > 0x7FF) return {"target_cob_id", "0x001..0x7FF"};
@@ -143,12 +145,6 @@ double ThetaUnwrapper::update(std::int16_t bam) {
   return theta_rad();
 }
 
-void ThetaUnwrapper::reset_to(double theta_rad) {
-  turns_raw_ = quantize(theta_rad, scale::kThetaRad, -(1LL << 60), 1LL << 60, nullptr);
-  last_ = static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<std::uint64_t>(turns_raw_) & 0xFFFFu));
-  started_ = true;
-}
-
 // ---- frames -----------------------------------------------------------------------------------
 
 namespace {
@@ -189,12 +185,12 @@ bool decode_torque_targets_raw(const RobotBusLayout& layout, const hal::CanFrame
   return true;
 }
 
-hal::CanFrame encode_controlword(const RobotBusLayout& layout, int wheel, std::uint16_t cw) {
+hal::CanFrame encode_controlword_rpdo(const RobotBusLayout& layout, int wheel, std::uint16_t cw) {
   const std::uint64_t v[1] = {cw};
   return encode(controlword_rpdo_mapping(), layout.controlword_cob_id(wheel), v);
 }
 
-bool decode_controlword(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, std::uint16_t& cw) {
+bool decode_controlword_rpdo(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, std::uint16_t& cw) {
   if (frame.is_extended() || frame.is_remote()) return false;
   const std::uint32_t id = frame.identifier();
   if (function_of(id) != function_code::kRpdo1) return false;

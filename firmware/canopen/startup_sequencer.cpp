@@ -85,6 +85,7 @@ const char* to_string(StartupErrorKind k) {
     case StartupErrorKind::kRatedTorqueZero: return "rated torque 0x6076 is 0";
     case StartupErrorKind::kEnableTimeout: return "drive did not reach operation enabled";
     case StartupErrorKind::kInvalidConfig: return "invalid configuration";
+    case StartupErrorKind::kScriptOverflow: return "start-up script exceeds its capacity";
   }
   return "?";
 }
@@ -118,7 +119,7 @@ void StartupSequencer::start(std::uint64_t now_us, FrameSink& sink) {
     fail(e);
     return;
   }
-  sink.send(encode_nmt(NmtCommand::kResetCommunication, 0));
+  sink.send(encode_nmt(NmtCommand::kResetCommunication, 0), hal::kNoTxDeadline);
   progress_.phase = StartupPhase::kWaitBootUp;
   progress_.node = node_of_index(0);
   phase_start_us_ = now_us;
@@ -128,10 +129,14 @@ void StartupSequencer::configure_node(int n, std::uint64_t now_us, FrameSink& si
   configuring_ = n;
   progress_.phase = StartupPhase::kConfigure;
   progress_.node = node_of_index(n);
-  if (n < kWheelCount) {
-    build_drive_script(config_, n, script_);
-  } else {
-    build_localization_script(config_, script_);
+  const bool complete =
+      n < kWheelCount ? build_drive_script(config_, n, script_) : build_localization_script(config_, script_);
+  if (!complete) {
+    StartupError e;
+    e.kind = StartupErrorKind::kScriptOverflow;
+    e.node = progress_.node;
+    fail(e);
+    return;
   }
   progress_.steps = script_.size();
   progress_.step = 0;
@@ -177,7 +182,7 @@ void StartupSequencer::after_script(std::uint64_t now_us, FrameSink& sink) {
     configure_node(configuring_ + 1, now_us, sink);
     return;
   }
-  sink.send(encode_nmt(NmtCommand::kStart, 0));
+  sink.send(encode_nmt(NmtCommand::kStart, 0), hal::kNoTxDeadline);
   progress_.phase = StartupPhase::kEnableDrives;
   progress_.node = 0;
   progress_.nodes_done = 0;
@@ -209,23 +214,30 @@ void StartupSequencer::on_frame(const hal::CanFrame& frame, std::uint64_t now_us
     case StartupPhase::kOperational: {
       int wheel = -1;
       DriveFeedback fb;
-      if (!decode_drive_feedback(config_.layout, frame, rated_torque_nm_, wheel, fb)) return;
-      std::uint16_t cw = 0;
-      if (progress_.phase == StartupPhase::kEnableDrives && drive_[wheel].on_statusword(fb.statusword, now_us, cw))
-        sink.send(encode_controlword(config_.layout, wheel, cw));
-      if (progress_.phase == StartupPhase::kOperational) {
-        drive_[wheel].on_statusword(fb.statusword, now_us, cw);  // state tracking only
-        return;
-      }
-      std::uint8_t enabled = 0;
-      for (const Cia402Master& d : drive_) enabled = static_cast<std::uint8_t>(enabled + (d.reached() ? 1 : 0));
-      progress_.nodes_done = enabled;
-      if (enabled == kWheelCount) progress_.phase = StartupPhase::kOperational;
+      if (decode_drive_feedback(config_.layout, frame, rated_torque_nm_, wheel, fb))
+        on_drive_statusword(wheel, fb.statusword, now_us, sink);
       return;
     }
     default:
       return;
   }
+}
+
+void StartupSequencer::on_drive_statusword(int wheel, std::uint16_t statusword, std::uint64_t now_us,
+                                           FrameSink& sink) {
+  if (wheel < 0 || wheel >= kWheelCount) return;
+  if (progress_.phase != StartupPhase::kEnableDrives && progress_.phase != StartupPhase::kOperational) return;
+  std::uint16_t cw = 0;
+  if (progress_.phase == StartupPhase::kOperational) {
+    drive_[wheel].on_statusword(statusword, now_us, cw);  // state tracking only
+    return;
+  }
+  if (drive_[wheel].on_statusword(statusword, now_us, cw))
+    sink.send(encode_controlword_rpdo(config_.layout, wheel, cw), hal::kNoTxDeadline);  // repeated on no progress
+  std::uint8_t enabled = 0;
+  for (const Cia402Master& d : drive_) enabled = static_cast<std::uint8_t>(enabled + (d.reached() ? 1 : 0));
+  progress_.nodes_done = enabled;
+  if (enabled == kWheelCount) progress_.phase = StartupPhase::kOperational;
 }
 
 void StartupSequencer::process(std::uint64_t now_us, FrameSink& sink) {

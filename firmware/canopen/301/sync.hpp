@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "canopen/301/cob_id.hpp"
 #include "canopen/frame_sink.hpp"
 #include "config/config_error.hpp"
 #include "hal/can_frame.hpp"
@@ -21,10 +22,14 @@ hal::CanFrame encode_sync(std::uint32_t cob_id, std::uint8_t counter);
 /// False unless the identifier is cob_id and DLC is 0 or 1 (counter 0 on the wire is rejected).
 bool decode_sync(const hal::CanFrame& frame, std::uint32_t cob_id, SyncMessage& out);
 
+/// The synchronous counter overflow value 0x1019 (CiA 301): 0 (SYNC without counter) or 2..240.
+constexpr bool is_valid_sync_counter_overflow(std::uint32_t v) { return v == 0 || (v >= 2 && v <= 240); }
+inline constexpr const char* kSyncCounterOverflowAllowed = "0 or 2..240";
+
 struct SyncConfig {
-  std::uint32_t cob_id = 0x080;      ///< 0x1005 (11-bit)
-  std::uint32_t period_us = 2000;    ///< 0x1006
-  std::uint8_t counter_overflow = 0; ///< 0x1019: 0 (no counter) or 2..240
+  std::uint32_t cob_id = function_code::kSync;  ///< 0x1005 (11-bit)
+  std::uint32_t period_us = 2000;               ///< 0x1006
+  std::uint8_t counter_overflow = 0;            ///< 0x1019: 0 (no counter) or 2..240
 
   config::ConfigError check() const;
 };
@@ -41,11 +46,14 @@ class SyncProducer {
 
   /// Sends the SYNC when due (now_us >= next_due_us()); at most one frame per call. Periods that
   /// were missed completely are skipped and counted in missed(); the schedule stays on the grid
-  /// start + k * period. Returns the number of frames sent (0 or 1).
+  /// start + k * period. The SYNC's transmit deadline is the next grid time after now_us (it must not
+  /// collide with the next SYNC). Returns the number of frames offered to the sink (0 or 1); the counter
+  /// advances whether or not the sink queued it.
   int process(std::uint64_t now_us, FrameSink& sink);
 
-  /// Sends one SYNC now, regardless of the schedule (a lock-step master that drives its cycle itself).
-  void send_now(FrameSink& sink);
+  /// Sends one SYNC now, regardless of the schedule (a master that drives its cycle itself).
+  /// Returns whether the sink queued it.
+  bool send_now(FrameSink& sink, std::uint64_t tx_deadline_us);
 
   std::uint64_t next_due_us() const { return next_us_; }
   std::uint8_t last_counter() const { return counter_; }  ///< counter of the last SYNC sent (0 before)

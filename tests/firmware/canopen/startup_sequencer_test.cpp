@@ -62,7 +62,7 @@ struct FakeDrive {
 
 struct Bus final : FrameSink {
   FrameBuffer<64> pending;
-  void send(const CanFrame& f) override { pending.send(f); }
+  bool send(const CanFrame& f, std::uint64_t tx_deadline_us) override { return pending.send(f, tx_deadline_us); }
 };
 
 }  // namespace
@@ -106,7 +106,7 @@ TEST_GROUP(Startup) {
   void deliver(StartupSequencer& seq) {
     for (int round = 0; round < 20 && !bus.pending.empty(); ++round) {
       FrameBuffer<64> frames = {};
-      for (const CanFrame& f : bus.pending) frames.send(f);
+      for (const CanFrame& f : bus.pending) frames.send(f, skid::hal::kNoTxDeadline);
       bus.pending.clear();
       for (const CanFrame& f : frames) {
         node_side(f);
@@ -125,7 +125,7 @@ TEST_GROUP(Startup) {
         if (boot) {
           drive[w].dev.reset();
           drive[w].dev.power_up_complete();
-          bus.send(encode_boot_up(layout.drive_node[w]));
+          bus.send(encode_boot_up(layout.drive_node[w]), skid::hal::kNoTxDeadline);
         }
         if (drive[w].nmt == NmtState::kOperational) {
           PdoCommParams c;
@@ -134,7 +134,7 @@ TEST_GROUP(Startup) {
           drive[w].tpdo1.configure(c.transmission_type, c.sync_start);
         }
       }
-      if (r.addresses(16) && r.command == NmtCommand::kResetCommunication) bus.send(encode_boot_up(16));
+      if (r.addresses(16) && r.command == NmtCommand::kResetCommunication) bus.send(encode_boot_up(16), skid::hal::kNoTxDeadline);
       return;
     }
     SyncMessage sm;
@@ -147,7 +147,7 @@ TEST_GROUP(Startup) {
         read_pdo_config(drive[w].od, 0x1800, 0x1A00, c, m);
         CanFrame out;
         CHECK_EQUAL(0u, encode_pdo_from_od(m, drive[w].od, c.can_id(), out));
-        bus.send(out);
+        bus.send(out, skid::hal::kNoTxDeadline);
       }
       return;
     }
@@ -155,7 +155,7 @@ TEST_GROUP(Startup) {
       if (drive[w].responsive) drive[w].server.on_frame(f, bus);
       int wheel = -1;
       std::uint16_t cw = 0;
-      if (drive[w].nmt == NmtState::kOperational && decode_controlword(layout, f, wheel, cw) && wheel == w)
+      if (drive[w].nmt == NmtState::kOperational && decode_controlword_rpdo(layout, f, wheel, cw) && wheel == w)
         drive[w].dev.on_controlword(cw);
     }
     loc_server.on_frame(f, bus);
@@ -193,6 +193,33 @@ TEST(Startup, DriveScriptFollowsDisableRemapEnable) {
   CHECK_EQUAL(6, s.request(last - 1).sub);
   CHECK_EQUAL(3u, s.request(last - 1).value);
   CHECK_EQUAL(4u, s.request(last - 2).value);
+}
+
+TEST(Startup, ScriptBuildersReportAScriptTooSmall) {
+  // 34 transfers per drive, 17 for the localization node: one fewer does not fit.
+  SdoScript<34> drive_fits;
+  SdoScript<33> drive_short;
+  CHECK_TRUE(build_drive_script(config, 0, drive_fits));
+  CHECK_FALSE(build_drive_script(config, 0, drive_short));
+  CHECK_TRUE(drive_short.overflowed());
+  SdoScript<17> loc_fits;
+  SdoScript<16> loc_short;
+  CHECK_TRUE(build_localization_script(config, loc_fits));
+  CHECK_FALSE(build_localization_script(config, loc_short));
+  CHECK(kStartupScriptCapacity >= 34);
+}
+
+TEST(Startup, DriveStatuswordCountsOnlyFromTheEnablePhase) {
+  StartupSequencer seq(config);
+  FrameBuffer<4> out;
+  seq.on_drive_statusword(0, 0x0040, now, out);  // idle
+  seq.start(now, out);
+  CHECK_EQUAL(1u, out.size());  // NMT reset communication
+  seq.on_drive_statusword(0, 0x0040, now, out);  // waiting for boot-ups: no controlword yet
+  seq.on_drive_statusword(-1, 0x0040, now, out);
+  seq.on_drive_statusword(4, 0x0040, now, out);
+  CHECK_EQUAL(1u, out.size());
+  CHECK(seq.phase() == StartupPhase::kWaitBootUp);
 }
 
 TEST(Startup, PowerOnToOperationEnabled) {

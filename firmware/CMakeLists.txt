@@ -34,7 +34,7 @@ function(skid_core_layer name)
   set_property(GLOBAL APPEND PROPERTY SKID_CORE_LAYERS "${name}=${_allowed_text}")
 endfunction()
 
-skid_core_layer(config)
+skid_core_layer(config SOURCES config/param_table.cpp)
 skid_core_layer(math DEPENDS config)
 skid_core_layer(model DEPENDS math)
 skid_core_layer(trajectory DEPENDS model SOURCES trajectory/instantiations.cpp)

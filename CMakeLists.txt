@@ -33,6 +33,18 @@ if(SKID_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
+if(SKID_BUILD_HOST)
+  # Configuration files (the Linux board's robot file loader, the simulator's scenarios).
+  find_package(yaml-cpp QUIET)
+  if(NOT yaml-cpp_FOUND)
+    message(FATAL_ERROR
+      "yaml-cpp not found for ${CMAKE_SYSTEM_PROCESSOR}. On the host: apt-get install libyaml-cpp-dev. "
+      "NOTE for cross builds: libyaml-cpp-dev:amd64 and libyaml-cpp-dev:arm64 cannot be installed together "
+      "(the package is not Multi-Arch: same; installing one removes the other). The aarch64 build must take the "
+      "arm64 package from a sysroot extracted with dpkg-deb -x (tools/install-cross-deps), not from apt-get install.")
+  endif()
+endif()
+
 add_subdirectory(hal)       # interface headers always; Linux implementation when SKID_BUILD_HOST
 add_subdirectory(firmware)  # portable core (+ board entry points)
 

@@ -66,7 +66,7 @@ void BM_Scenario(benchmark::State& st, sim::Mode mode) {
     auto ctrl = sim::make_controller(sc, control::ControllerKind::kIol);
     const auto r = sim::run_scenario(sc, mode, *ctrl, nullptr);
     benchmark::DoNotOptimize(r);
-    simulated += sc.duration_s;
+    simulated += sc.robot.duration_s;
   }
   // Simulated seconds per wall second ("real-time factor").
   st.counters["sim_s_per_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);

@@ -17,7 +17,7 @@
 #include "hal/lockstep/lockstep_clock.hpp"
 #include "scenario/scenario_parser.hpp"
 #include "sim/controller_factory.hpp"
-#include "sim/firmware_setup.hpp"
+#include "app/robot_config.hpp"
 
 using namespace skid;
 
@@ -46,18 +46,18 @@ int main(int argc, char** argv) {
     else file = argv[i];
   }
   sim::Scenario sc = sim::load_scenario(file);
-  if (rate > 0) sc.timing.rate_hz = rate;
-  const canopen::RobotBusLayout layout = sim::firmware_layout(sc);
-  const app::ControlNodeConfig config = sim::control_node_config(sc, layout);
-  const canopen::BusLoadReport budget = canopen::bus_load(layout, sc.timing.rate_hz, 1e6);
+  if (rate > 0) sc.robot.timing.rate_hz = rate;
+  const canopen::RobotBusLayout layout = app::bus_layout(sc.robot);
+  const app::ControlNodeConfig config = app::control_node_config(sc.robot);
+  const canopen::BusLoadReport budget = canopen::bus_load(layout, sc.robot.timing.rate_hz, 1e6);
   std::printf("%s at %.0f Hz, %.1f s (%llu cycles), in-process lock-step (ControlNode + RobotEmulator, in-memory bus)\n",
-              sc.name.c_str(), sc.timing.rate_hz, sc.duration_s, static_cast<unsigned long long>(config.cycles));
+              sc.robot.name, sc.robot.timing.rate_hz, sc.robot.duration_s, static_cast<unsigned long long>(config.cycles));
   std::printf("budget (canopen::bus_load): %.2f frames/cycle, %.0f bits/cycle, load %.2f %% (%.2f %% with heartbeats)\n",
               budget.frames_per_cycle, budget.bits_per_cycle, 100 * budget.cyclic_load, 100 * budget.total_load);
   for (auto kind : {control::ControllerKind::kIol, control::ControllerKind::kDfl, control::ControllerKind::kBackstepping}) {
     auto ctrl = sim::make_controller(sc, kind);
     trajectory::AnyTrajectory<double> traj;
-    traj.init(sc.trajectory);
+    traj.init(sc.robot.trajectory);
     hal::LockstepClock clock;
     sim::InMemoryBus bus(clock);
     sim::InMemoryEndpoint& fw_ep = bus.attach(1024);
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
       while (emu_ep.receive(f, ts)) robot.on_frame(f, emu_sink);
     });
     app::BusFrameSink fw_sink(fw_ep);
-    app::ControlNode node(config, sc.vehicle, traj, *ctrl, fw_sink);
+    app::ControlNode node(config, sc.robot.vehicle, traj, *ctrl, fw_sink);
     Snapshot snap;
     snap.live = &live;
     node.set_observer(&snap);
@@ -91,12 +91,12 @@ int main(int argc, char** argv) {
     const double n = static_cast<double>(config.cycles);
     const double frames = static_cast<double>(snap.at_end.frames - snap.at_start.frames - (snap.at_end.heartbeat_frames - snap.at_start.heartbeat_frames)) / n;
     const double bits = static_cast<double>(snap.at_end.bits - snap.at_start.bits - (snap.at_end.heartbeat_bits - snap.at_start.heartbeat_bits)) / n;
-    const double hb_bps = static_cast<double>(snap.at_end.heartbeat_bits - snap.at_start.heartbeat_bits) / sc.duration_s;
+    const double hb_bps = static_cast<double>(snap.at_end.heartbeat_bits - snap.at_start.heartbeat_bits) / sc.robot.duration_s;
     std::printf("  %-13s %s: %.0f cycles/s (%.1fx real time, %.3f s wall); counted %.2f frames/cycle, %.0f bits/cycle, "
                 "load %.2f %% (%.2f %% with %.0f bit/s heartbeats)\n",
                 control::to_string(kind), out == app::LockstepOutcome::kFinished ? "finished" : "FAILED", n / wall,
-                sc.duration_s / wall, wall, frames, bits, 100 * bits * sc.timing.rate_hz / 1e6,
-                100 * (bits * sc.timing.rate_hz + hb_bps) / 1e6, hb_bps);
+                sc.robot.duration_s / wall, wall, frames, bits, 100 * bits * sc.robot.timing.rate_hz / 1e6,
+                100 * (bits * sc.robot.timing.rate_hz + hb_bps) / 1e6, hb_bps);
   }
   return 0;
 }

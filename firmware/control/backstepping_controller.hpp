@@ -46,6 +46,7 @@
 #pragma once
 
 #include "config/config_error.hpp"
+#include "config/param_table.hpp"
 #include "control/controller_model.hpp"
 #include "control/tracking_controller.hpp"
 #include "math/rotation.hpp"
@@ -58,46 +59,63 @@
 
 namespace skid::control {
 
-/// Gains and parameter box of the substitute law. The paper's k-numbers (Tables 2 and 4) are
-/// assigned by assumption (docs/backstepping-substitute.md); the defaults are the paper's values.
+/// Gains and parameter box of the substitute law. The fields are the paper's k-numbers (Tables 2 and 4), whose
+/// roles in the law are assigned by assumption (docs/backstepping-substitute.md); the defaults are the paper's
+/// values. In the formulas above: k1 = kx, k2 = ky, k3 = kth, k4 = kv, k5 = gamma_fr, k6 = kw, k7 = gamma_mu.
 template <class S>
 struct BacksteppingGains {
-  S kx = S(3);             ///< k1: longitudinal position-error gain of v_c [1/s]
-  S ky = S(15.8);          ///< k2: lateral position-error gain of omega_c [1/m^2]
-  S kth = S(7.95);         ///< k3: heading-error gain of omega_c [1/m] (paper: 7.95 = 2 sqrt(15.8))
-  S kv = S(1);             ///< k4: longitudinal velocity-loop gain [1/s]
-  S gamma_fr = S(0.0005);  ///< k5: adaptation gain of fr_hat (>= 0; 0 freezes fr_hat)
-  S kw = S(5);             ///< k6: yaw-rate loop gain [1/s]
-  S gamma_mu = S(4.05);    ///< k7: adaptation gain of mu_hat (>= 0; 0 freezes mu_hat)
+  S k1 = S(3);             ///< kx: longitudinal position-error gain of v_c [1/s]
+  S k2 = S(15.8);          ///< ky: lateral position-error gain of omega_c [1/m^2]
+  S k3 = S(7.95);          ///< kth: heading-error gain of omega_c [1/m] (paper: 7.95 = 2 sqrt(15.8))
+  S k4 = S(1);             ///< kv: longitudinal velocity-loop gain [1/s]
+  S k5 = S(0.0005);        ///< gamma_fr: adaptation gain of fr_hat (>= 0; 0 freezes fr_hat)
+  S k6 = S(5);             ///< kw: yaw-rate loop gain [1/s]
+  S k7 = S(4.05);          ///< gamma_mu: adaptation gain of mu_hat (>= 0; 0 freezes mu_hat)
   // Projection box; the true coefficients must lie inside for the Lyapunov argument.
   S fr_min = S(0.005);     ///< lower bound of fr_hat [-]
   S fr_max = S(1);         ///< upper bound of fr_hat [-]
   S mu_min = S(0.05);      ///< lower bound of mu_hat [-]
   S mu_max = S(3);         ///< upper bound of mu_hat [-]
 
+  /// The file keys (controllers.backstepping.*), units and ranges.
+  static constexpr const config::ParamTable& params();
+  /// The table's ranges, fr_max > fr_min, mu_max > mu_min.
   config::ConfigError check() const;
 
   template <class T>
   BacksteppingGains<T> cast() const {
-    return {T(kx), T(ky), T(kth), T(kv), T(gamma_fr), T(kw), T(gamma_mu), T(fr_min), T(fr_max), T(mu_min), T(mu_max)};
+    return {T(k1), T(k2), T(k3), T(k4), T(k5), T(k6), T(k7), T(fr_min), T(fr_max), T(mu_min), T(mu_max)};
   }
 };
 
 template <class S>
+inline constexpr config::Param kBacksteppingParams[] = {
+    config::number<&BacksteppingGains<S>::k1>("k1", "1/s", "> 0", "kx: longitudinal position-error gain of v_c"),
+    config::number<&BacksteppingGains<S>::k2>("k2", "1/m^2", "> 0", "ky: lateral position-error gain of omega_c"),
+    config::number<&BacksteppingGains<S>::k3>("k3", "1/m", "> 0", "kth: heading-error gain of omega_c"),
+    config::number<&BacksteppingGains<S>::k4>("k4", "1/s", "> 0", "kv: longitudinal velocity-loop gain"),
+    config::number<&BacksteppingGains<S>::k5>("k5", "", ">= 0", "gamma_fr: adaptation gain of fr_hat (0 freezes it)"),
+    config::number<&BacksteppingGains<S>::k6>("k6", "1/s", "> 0", "kw: yaw-rate loop gain"),
+    config::number<&BacksteppingGains<S>::k7>("k7", "", ">= 0", "gamma_mu: adaptation gain of mu_hat (0 freezes it)"),
+    config::number<&BacksteppingGains<S>::fr_min>("fr_min", "", ">= 0", "lower bound of the projection box of fr_hat"),
+    config::number<&BacksteppingGains<S>::fr_max>("fr_max", "", "", "upper bound of fr_hat").with_rule("> fr_min"),
+    config::number<&BacksteppingGains<S>::mu_min>("mu_min", "", "> 0", "lower bound of mu_hat"),
+    config::number<&BacksteppingGains<S>::mu_max>("mu_max", "", "", "upper bound of mu_hat").with_rule("> mu_min"),
+};
+
+template <class S>
+inline constexpr config::ParamTable kBacksteppingTable{kBacksteppingParams<S>};
+
+template <class S>
+constexpr const config::ParamTable& BacksteppingGains<S>::params() {
+  return kBacksteppingTable<S>;
+}
+
+template <class S>
 config::ConfigError BacksteppingGains<S>::check() const {
-  auto positive = [](S v) { return v > S(0) && math::isfinite(v); };
-  auto non_negative = [](S v) { return v >= S(0) && math::isfinite(v); };
-  if (!positive(kx)) return {"kx", "> 0 and finite (k1)"};
-  if (!positive(ky)) return {"ky", "> 0 and finite (k2)"};
-  if (!positive(kth)) return {"kth", "> 0 and finite (k3)"};
-  if (!positive(kv)) return {"kv", "> 0 and finite (k4)"};
-  if (!non_negative(gamma_fr)) return {"gamma_fr", ">= 0 and finite (k5)"};
-  if (!positive(kw)) return {"kw", "> 0 and finite (k6)"};
-  if (!non_negative(gamma_mu)) return {"gamma_mu", ">= 0 and finite (k7)"};
-  if (!non_negative(fr_min)) return {"fr_min", ">= 0 and finite"};
-  if (!(math::isfinite(fr_max) && fr_max > fr_min)) return {"fr_max", "> fr_min and finite"};
-  if (!positive(mu_min)) return {"mu_min", "> 0 and finite"};
-  if (!(math::isfinite(mu_max) && mu_max > mu_min)) return {"mu_max", "> mu_min and finite"};
+  if (const config::ConfigError e = config::check_params(*this); !e.ok()) return e;
+  if (!(fr_max > fr_min)) return config::rule_violation(params(), "fr_max");
+  if (!(mu_max > mu_min)) return config::rule_violation(params(), "mu_max");
   return {};
 }
 
@@ -151,11 +169,11 @@ BacksteppingKinematics<S> backstepping_kinematics(const model::VehicleParams<S>&
   const S ey_dot = -s * ref.dp[0] + c * ref.dp[1] - lateral - w * k.ex;
   const S eth_dot = thr_dot - w;
 
-  const S lat_term = g.ky * k.ey + g.kth * se;
-  k.v_c = k.v_r * ce + g.kx * k.ex;
+  const S lat_term = g.k2 * k.ey + g.k3 * se;
+  k.v_c = k.v_r * ce + g.k1 * k.ex;
   k.omega_c = k.omega_r + k.v_r * lat_term;
-  k.v_c_dot = k.v_r_dot * ce - k.v_r * se * eth_dot + g.kx * ex_dot;
-  k.omega_c_dot = ref.ddp[2] + k.v_r_dot * lat_term + k.v_r * (g.ky * ey_dot + g.kth * ce * eth_dot);
+  k.v_c_dot = k.v_r_dot * ce - k.v_r * se * eth_dot + g.k1 * ex_dot;
+  k.omega_c_dot = ref.ddp[2] + k.v_r_dot * lat_term + k.v_r * (g.k2 * ey_dot + g.k3 * ce * eth_dot);
   return k;
 }
 
@@ -217,16 +235,16 @@ class BacksteppingController final : public TrackingController<S> {
     const S phi_yaw_mu = phi.phi_Mmu - d0 * phi.phi_y;  // mu-regressor of the reduced yaw row
 
     ControlOutput<S> out;
-    out.u[0] = m * (k.v_c_dot - vy * w - gains_.kv * ev + k.ex) + fr_hat * phi.phi_x;
-    out.u[1] = M * (k.omega_c_dot - gains_.kw * ew + sin(k.eth) / gains_.ky) - m * d0 * vx * w +
+    out.u[0] = m * (k.v_c_dot - vy * w - gains_.k4 * ev + k.ex) + fr_hat * phi.phi_x;
+    out.u[1] = M * (k.omega_c_dot - gains_.k6 * ew + sin(k.eth) / gains_.k2) - m * d0 * vx * w +
                fr_hat * phi.phi_Mf + mu_hat * phi_yaw_mu;
     out.e = math::Vec3<S>(ev, ew, vy + d0 * w);
     out.y.setConstant(math::quiet_nan<S>());
     out.eta = math::quiet_nan<S>();
     out.det_kg = math::quiet_nan<S>();
 
-    S fr_dot = -gains_.gamma_fr * (ev * phi.phi_x / m + ew * phi.phi_Mf / M);
-    S mu_dot = -gains_.gamma_mu * ew * phi_yaw_mu / M;
+    S fr_dot = -gains_.k5 * (ev * phi.phi_x / m + ew * phi.phi_Mf / M);
+    S mu_dot = -gains_.k7 * ew * phi_yaw_mu / M;
     fr_dot = project_rate(fr_hat, fr_dot, gains_.fr_min, gains_.fr_max);
     mu_dot = project_rate(mu_hat, mu_dot, gains_.mu_min, gains_.mu_max);
 

@@ -42,6 +42,7 @@
 #pragma once
 
 #include "config/config_error.hpp"
+#include "config/param_table.hpp"
 #include "control/controller_model.hpp"
 #include "control/tracking_controller.hpp"
 #include "math/rotation.hpp"
@@ -65,13 +66,16 @@ struct DflGains {
   math::Mat2<S> Kv = diagonal2(S(100), S(65));   ///< velocity error gain, diagonal > 0 [1/s^2]
   math::Mat2<S> Ka = diagonal2(S(20), S(13));    ///< acceleration error gain, diagonal > 0 [1/s]
   /// Floor on |vx| in the division of the law [m/s], > 0.
-  S vx_min = S(0.05);
+  S vx_min_mps = S(0.05);
 
+  /// The file keys (controllers.dfl.*), units and ranges.
+  static constexpr const config::ParamTable& params();
+  /// The table's ranges (positive diagonal gains, vx_min_mps > 0), then Routh-Hurwitz per channel.
   config::ConfigError check() const;
 
   template <class T>
   DflGains<T> cast() const {
-    return {Kp.template cast<T>(), Kv.template cast<T>(), Ka.template cast<T>(), T(vx_min)};
+    return {Kp.template cast<T>(), Kv.template cast<T>(), Ka.template cast<T>(), T(vx_min_mps)};
   }
 };
 
@@ -88,20 +92,29 @@ DflGains<S> dfl_gains_sine_path() {
 }
 
 template <class S>
-bool is_positive_diagonal(const math::Mat2<S>& m) {
-  return m(0, 1) == S(0) && m(1, 0) == S(0) && m(0, 0) > S(0) && m(1, 1) > S(0) && math::isfinite(m(0, 0)) &&
-         math::isfinite(m(1, 1));
+inline constexpr config::Param kDflParams[] = {
+    config::matrix<&DflGains<S>::Kp>("Kp", "1/s^3", "> 0", "position error gain (Tables 2, 4)", true)
+        .with_rule("< Ka * Kv entry by entry (Routh-Hurwitz: s^3 + ka s^2 + kv s + kp stable)"),
+    config::matrix<&DflGains<S>::Kv>("Kv", "1/s^2", "> 0", "velocity error gain", true),
+    config::matrix<&DflGains<S>::Ka>("Ka", "1/s", "> 0", "acceleration error gain", true),
+    config::number<&DflGains<S>::vx_min_mps>("vx_min_mps", "m/s", "> 0",
+                                             "floor on |vx| in the division of the law (docs/baselines.md)"),
+};
+
+template <class S>
+inline constexpr config::ParamTable kDflTable{kDflParams<S>};
+
+template <class S>
+constexpr const config::ParamTable& DflGains<S>::params() {
+  return kDflTable<S>;
 }
 
 template <class S>
 config::ConfigError DflGains<S>::check() const {
-  if (!is_positive_diagonal(Kp)) return {"Kp", "a diagonal 2x2 matrix with finite entries > 0"};
-  if (!is_positive_diagonal(Kv)) return {"Kv", "a diagonal 2x2 matrix with finite entries > 0"};
-  if (!is_positive_diagonal(Ka)) return {"Ka", "a diagonal 2x2 matrix with finite entries > 0"};
+  if (const config::ConfigError e = config::check_params(*this); !e.ok()) return e;
   // Routh-Hurwitz for s^3 + ka s^2 + kv s + kp, per channel.
-  if (!(Ka(0, 0) * Kv(0, 0) > Kp(0, 0))) return {"Kp(0,0)", "< Ka(0,0) * Kv(0,0) (Routh-Hurwitz)"};
-  if (!(Ka(1, 1) * Kv(1, 1) > Kp(1, 1))) return {"Kp(1,1)", "< Ka(1,1) * Kv(1,1) (Routh-Hurwitz)"};
-  if (!(vx_min > S(0)) || !math::isfinite(vx_min)) return {"vx_min", "finite, > 0 [m/s]"};
+  for (int i = 0; i < 2; ++i)
+    if (!(Ka(i, i) * Kv(i, i) > Kp(i, i))) return config::rule_violation(params(), "Kp", i);
   return {};
 }
 
@@ -174,8 +187,8 @@ class DflController final : public TrackingController<S> {
     const math::Vec2<S> b = math::rotation(th).transpose() * v;
 
     // Solve R(th) (a1 - vx omega^2, 2 xi omega + vx u2) = v, with the floor on the divisor.
-    const bool floored = math::abs(vx) < gains_.vx_min;
-    const S vx_div = floored ? (vx >= S(0) ? gains_.vx_min : -gains_.vx_min) : vx;
+    const bool floored = math::abs(vx) < gains_.vx_min_mps;
+    const S vx_div = floored ? (vx >= S(0) ? gains_.vx_min_mps : -gains_.vx_min_mps) : vx;
     const S a1 = b[0] + vx * w * w;
     const S u1 = xi;
     const S u2 = (b[1] - S(2) * xi * w) / vx_div;

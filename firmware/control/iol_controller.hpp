@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "config/config_error.hpp"
+#include "config/param_table.hpp"
 #include "control/controller_model.hpp"
 #include "control/tracking_controller.hpp"
 #include "math/rotation.hpp"
@@ -39,6 +40,9 @@ struct IolGains {
   S det_min = S(1e-9);
   PointKinematics kinematics = PointKinematics::kPaper;
 
+  /// The file keys (controllers.iol.*), units and ranges.
+  static constexpr const config::ParamTable& params();
+  /// The table's ranges; Kp and K0 symmetric positive definite, alpha1 + alpha2 > 0.
   config::ConfigError check() const;
 
   template <class T>
@@ -64,17 +68,40 @@ bool is_symmetric_positive_definite(const Eigen::Matrix<S, 3, 3>& m) {
   return m1 > S(0) && m2 > S(0) && m3 > S(0);
 }
 
+inline constexpr const char* kPointKinematicsNames[] = {"paper", "exact"};
+
+template <class S>
+inline constexpr config::Param kIolParams[] = {
+    config::matrix<&IolGains<S>::Kp>("Kp", "1/s", "", "outer-loop gain of (15)", false)
+        .with_rule("symmetric positive definite"),
+    config::matrix<&IolGains<S>::K0>("K0", "1/s", "", "output dynamics y_dot = -K0 y of (26)", false)
+        .with_rule("symmetric positive definite"),
+    config::number<&IolGains<S>::k11>("k11", "", "> 0", "k11 of K(t), (42)"),
+    config::number<&IolGains<S>::k12>("k12", "", "", "k12 of K(t), (42); k21 = -k12"),
+    config::number<&IolGains<S>::k22>("k22", "", "> 0", "k22 of K(t), (42)"),
+    config::number<&IolGains<S>::alpha1>("alpha1", "", ">= 0", "weight of omega_d^2 in phi of (43)")
+        .with_rule("such that alpha1 + alpha2 > 0"),
+    config::number<&IolGains<S>::alpha2>("alpha2", "", ">= 0", "weight of v_xd^2 in phi of (43)"),
+    config::number<&IolGains<S>::det_min>("det_min", "", "> 0",
+                                          "smallest |k11 k22 - k12 k21| accepted by (27); below it u = 0"),
+    config::choice<&IolGains<S>::kinematics>("kinematics", kPointKinematicsNames,
+                                             "p_dot = R* v as (17) writes it (paper), or the exact velocity of z"),
+};
+
+template <class S>
+inline constexpr config::ParamTable kIolTable{kIolParams<S>};
+
+template <class S>
+constexpr const config::ParamTable& IolGains<S>::params() {
+  return kIolTable<S>;
+}
+
 template <class S>
 config::ConfigError IolGains<S>::check() const {
-  if (!is_symmetric_positive_definite(Kp)) return {"Kp", "a symmetric positive definite 3x3 matrix"};
-  if (!is_symmetric_positive_definite(K0)) return {"K0", "a symmetric positive definite 2x2 matrix"};
-  if (!(k11 > S(0))) return {"k11", "> 0"};
-  if (!(k22 > S(0))) return {"k22", "> 0"};
-  if (!math::isfinite(k12)) return {"k12", "a finite number"};
-  if (!(alpha1 >= S(0))) return {"alpha1", ">= 0 (and alpha1 + alpha2 > 0)"};
-  if (!(alpha2 >= S(0))) return {"alpha2", ">= 0 (and alpha1 + alpha2 > 0)"};
-  if (!(alpha1 + alpha2 > S(0))) return {"alpha1", "alpha1 + alpha2 > 0"};
-  if (!(det_min > S(0))) return {"det_min", "> 0"};
+  if (const config::ConfigError e = config::check_params(*this); !e.ok()) return e;
+  if (!is_symmetric_positive_definite(Kp)) return config::rule_violation(params(), "Kp");
+  if (!is_symmetric_positive_definite(K0)) return config::rule_violation(params(), "K0");
+  if (!(alpha1 + alpha2 > S(0))) return config::rule_violation(params(), "alpha1");
   return {};
 }
 

@@ -1,5 +1,8 @@
 #include "control/tracking_controller.hpp"
 
+#include <cstddef>
+#include <cstring>
+
 namespace skid::control {
 
 const char* to_string(ControlStatus s) {
@@ -13,12 +16,18 @@ const char* to_string(ControlStatus s) {
 }
 
 const char* to_string(ControllerKind k) {
-  switch (k) {
-    case ControllerKind::kIol: return "iol";
-    case ControllerKind::kDfl: return "dfl";
-    case ControllerKind::kBackstepping: return "backstepping";
+  const auto i = static_cast<std::size_t>(k);
+  return i < sizeof kControllerNames / sizeof kControllerNames[0] ? kControllerNames[i] : "unknown";
+}
+
+bool parse_controller_kind(const char* name, ControllerKind& kind) {
+  for (std::size_t i = 0; i < sizeof kControllerNames / sizeof kControllerNames[0]; ++i) {
+    if (name != nullptr && std::strcmp(name, kControllerNames[i]) == 0) {
+      kind = static_cast<ControllerKind>(i);
+      return true;
+    }
   }
-  return "unknown";
+  return false;
 }
 
 }  // namespace skid::control

@@ -45,7 +45,12 @@ struct ControlOutput {
 
 enum class ControllerKind : std::uint8_t { kIol = 0, kDfl = 1, kBackstepping = 2 };
 
+/// The controllers' names as files and command lines write them, indexed by ControllerKind.
+inline constexpr const char* kControllerNames[] = {"iol", "dfl", "backstepping"};
+
 const char* to_string(ControllerKind k);
+/// The kind named `name` (one of kControllerNames); false and `kind` unchanged if there is none.
+bool parse_controller_kind(const char* name, ControllerKind& kind);
 
 template <class S>
 class TrackingController {

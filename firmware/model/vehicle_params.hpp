@@ -2,6 +2,8 @@
 // the ATRV-2 robot).
 #pragma once
 
+#include "config/param_table.hpp"
+
 namespace skid::model {
 
 template <class S>
@@ -14,6 +16,11 @@ struct VehicleParams {
   S inertia_kgm2 = S(20.0);    ///< J about G [kg m^2] (the paper prints kg m^3, a unit typo)
   S d0_m = S(0.18);            ///< abscissa of the point of interest z in the body frame, 0 < d0 < a [m]
   S gravity_mps2 = S(9.81);    ///< g [m/s^2]
+
+  /// The file keys (vehicle.*), units and ranges.
+  static constexpr const config::ParamTable& params();
+  /// Every value > 0 and 0 < d0 < a (section 2.2).
+  config::ConfigError check() const;
 
   template <class T>
   VehicleParams<T> cast() const {
@@ -29,8 +36,58 @@ struct FrictionCoefficients {
   S fr = S(0.1);      ///< rolling resistance coefficient f_r [-]
   S beta = S(100.0);  ///< steepness of the tanh approximation of sign(.) [s/m]
 
+  /// The file keys (estimates.*), units and ranges.
+  static constexpr const config::ParamTable& params();
+  /// mu, fr >= 0, beta > 0, all finite.
+  config::ConfigError check() const { return config::check_params(*this); }
+
   template <class T>
   FrictionCoefficients<T> cast() const { return {T(mu), T(fr), T(beta)}; }
 };
+
+template <class S>
+inline constexpr config::Param kVehicleParams[] = {
+    config::number<&VehicleParams<S>::a_m>("a_m", "m", "> 0", "distance a from the centre of mass G to the front axle"),
+    config::number<&VehicleParams<S>::b_m>("b_m", "m", "> 0", "distance b from G to the rear axle"),
+    config::number<&VehicleParams<S>::tau_m>("tau_m", "m", "> 0", "half track width tau"),
+    config::number<&VehicleParams<S>::wheel_radius_m>("wheel_radius_m", "m", "> 0", "wheel radius r"),
+    config::number<&VehicleParams<S>::mass_kg>("mass_kg", "kg", "> 0", "mass m"),
+    config::number<&VehicleParams<S>::inertia_kgm2>("inertia_kgm2", "kg m^2", "> 0", "moment of inertia J about G"),
+    config::number<&VehicleParams<S>::d0_m>("d0_m", "m", "> 0",
+                                            "abscissa d0 of the point of interest z in the body frame (section 2.2)")
+        .with_rule("< a_m (0 < d0_m < a_m, section 2.2)"),
+    config::number<&VehicleParams<S>::gravity_mps2>("gravity_mps2", "m/s^2", "> 0", "gravitational acceleration g"),
+};
+
+template <class S>
+inline constexpr config::ParamTable kVehicleParamTable{kVehicleParams<S>};
+
+template <class S>
+constexpr const config::ParamTable& VehicleParams<S>::params() {
+  return kVehicleParamTable<S>;
+}
+
+template <class S>
+config::ConfigError VehicleParams<S>::check() const {
+  if (const config::ConfigError e = config::check_params(*this); !e.ok()) return e;
+  if (!(d0_m < a_m)) return config::rule_violation(params(), "d0_m");
+  return {};
+}
+
+template <class S>
+inline constexpr config::Param kFrictionCoefficientParams[] = {
+    config::number<&FrictionCoefficients<S>::mu>("mu", "", ">= 0", "lateral friction coefficient mu of (6), (7)"),
+    config::number<&FrictionCoefficients<S>::fr>("fr", "", ">= 0", "rolling resistance coefficient f_r of (5), (7)"),
+    config::number<&FrictionCoefficients<S>::beta>("beta", "s/m", "> 0",
+                                                   "steepness beta of the tanh that approximates sign() in (5)-(7)"),
+};
+
+template <class S>
+inline constexpr config::ParamTable kFrictionCoefficientTable{kFrictionCoefficientParams<S>};
+
+template <class S>
+constexpr const config::ParamTable& FrictionCoefficients<S>::params() {
+  return kFrictionCoefficientTable<S>;
+}
 
 }  // namespace skid::model

@@ -16,12 +16,12 @@ namespace skid::trajectory {
 template <class S>
 class AnyTrajectory {
  public:
-  /// Builds the trajectory of config.kind. On success it becomes the active one; on failure the previously
+  /// Builds the trajectory of config.type. On success it becomes the active one; on failure the previously
   /// active trajectory stays (initially the default circle of paper 4.1, Wr = 1) and the error names the
-  /// field relative to the kind's sub-config.
+  /// key as the file's `trajectory` mapping writes it.
   ConfigError init(const TrajectoryConfig<S>& config) {
-    ConfigError e{"kind", "circle, polynomial, sine or spline"};
-    switch (config.kind) {
+    ConfigError e{"type", "one of: circle, polynomial, sine, spline"};
+    switch (config.type) {
       case TrajectoryKind::kCircle:
         e = circle_.init(config.circle);
         break;
@@ -35,7 +35,7 @@ class AnyTrajectory {
         e = spline_.init(config.spline);
         break;
     }
-    if (e.ok()) kind_ = config.kind;
+    if (e.ok()) kind_ = config.type;
     return e;
   }
 

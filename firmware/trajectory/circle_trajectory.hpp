@@ -6,9 +6,11 @@
 // continuous form Wr t + sign(Wr) pi/2 (exact for any t, no table needed).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "config/config_error.hpp"
+#include "config/param_table.hpp"
 #include "math/rotation.hpp"
 #include "math/scalar_math.hpp"
 #include "trajectory/heading.hpp"
@@ -25,31 +27,50 @@ enum class CircleHeading : std::uint8_t {
 
 template <class S>
 struct CircleConfig {
-  S xc_m = S(0);       ///< centre X [m], finite
-  S yc_m = S(0);       ///< centre Y [m], finite
-  S rc_m = S(10);      ///< radius r_c [m], > 0
-  S wr_radps = S(1);   ///< angular rate W_r [rad/s], finite (paper: 1, 2, 3); kTangent: rc |Wr| >= 1e-3 m/s
+  std::array<S, 2> center_m{S(0), S(0)};  ///< centre (x_c, y_c) [m]
+  S radius_m = S(10);                     ///< r_c [m], > 0
+  S rate_radps = S(1);                    ///< angular rate W_r [rad/s] (paper: 1, 2, 3)
   CircleHeading heading = CircleHeading::kAsWritten;
 
-  ConfigError check() const {
-    if (!math::isfinite(xc_m)) return {"xc_m", "a finite number [m]"};
-    if (!math::isfinite(yc_m)) return {"yc_m", "a finite number [m]"};
-    if (!(rc_m > S(0)) || !math::isfinite(rc_m)) return {"rc_m", "> 0 [m], finite"};
-    if (!math::isfinite(wr_radps)) return {"wr_radps", "a finite number [rad/s]"};
-    if (heading != CircleHeading::kAsWritten && heading != CircleHeading::kTangent) {
-      return {"heading", "as_written or tangent"};
-    }
-    if (heading == CircleHeading::kTangent && !(rc_m * math::abs(wr_radps) >= min_reference_speed_mps<S>())) {
-      return {"wr_radps", "rc_m * |wr_radps| >= 1e-3 m/s with heading = tangent (heading undefined at rest)"};
-    }
-    return {};
-  }
+  /// The file keys (trajectory.* with type: circle), units and ranges.
+  static constexpr const config::ParamTable& params();
+  /// The table's ranges; with the tangent heading the reference must move: radius_m |rate_radps| >= 1e-3 m/s.
+  ConfigError check() const;
 
   template <class T>
   CircleConfig<T> cast() const {
-    return {T(xc_m), T(yc_m), T(rc_m), T(wr_radps), heading};
+    return {{T(center_m[0]), T(center_m[1])}, T(radius_m), T(rate_radps), heading};
   }
 };
+
+inline constexpr const char* kCircleHeadingNames[] = {"as_written", "tangent"};
+
+template <class S>
+inline constexpr config::Param kCircleParams[] = {
+    config::list<&CircleConfig<S>::center_m>("center_m", "m", "", "centre [x_c, y_c] of the circle", 2, 2),
+    config::number<&CircleConfig<S>::radius_m>("radius_m", "m", "> 0", "radius r_c"),
+    config::number<&CircleConfig<S>::rate_radps>("rate_radps", "rad/s", "", "angular rate W_r (paper: 1, 2, 3)")
+        .with_rule("such that radius_m * |rate_radps| >= 1e-3 m/s with heading: tangent (the heading is undefined at rest)"),
+    config::choice<&CircleConfig<S>::heading>(
+        "heading", kCircleHeadingNames,
+        "theta_r = W_r t as paper 4.1 writes it (as_written), or the tangent W_r t + sign(W_r) pi/2"),
+};
+
+template <class S>
+inline constexpr config::ParamTable kCircleTable{kCircleParams<S>};
+
+template <class S>
+constexpr const config::ParamTable& CircleConfig<S>::params() {
+  return kCircleTable<S>;
+}
+
+template <class S>
+ConfigError CircleConfig<S>::check() const {
+  if (const ConfigError e = config::check_params(*this); !e.ok()) return e;
+  if (heading == CircleHeading::kTangent && !(radius_m * math::abs(rate_radps) >= min_reference_speed_mps<S>()))
+    return config::rule_violation(params(), "rate_radps");
+  return {};
+}
 
 template <class S>
 class CircleTrajectory final : public Trajectory<S> {
@@ -64,13 +85,13 @@ class CircleTrajectory final : public Trajectory<S> {
   const CircleConfig<S>& config() const { return config_; }
 
   ReferenceSample<S> sample(S t_s) const override {
-    const S rc = config_.rc_m;
-    const S w = config_.wr_radps;
+    const S rc = config_.radius_m;
+    const S w = config_.rate_radps;
     const S c = math::cos(w * t_s);
     const S s = math::sin(w * t_s);
     ReferenceSample<S> r;
     // Section 4.1 and its time derivatives.
-    r.p << config_.xc_m + rc * c, config_.yc_m + rc * s, S(0);
+    r.p << config_.center_m[0] + rc * c, config_.center_m[1] + rc * s, S(0);
     r.dp << -rc * w * s, rc * w * c, w;
     r.ddp << -rc * w * w * c, -rc * w * w * s, S(0);
     r.dddz << rc * w * w * w * s, -rc * w * w * w * c;

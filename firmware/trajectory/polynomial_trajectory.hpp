@@ -13,6 +13,7 @@
 #include <cstddef>
 
 #include "config/config_error.hpp"
+#include "config/param_table.hpp"
 #include "math/rotation.hpp"
 #include "math/scalar_math.hpp"
 #include "trajectory/heading.hpp"
@@ -69,6 +70,9 @@ struct PolynomialConfig {
 
   S cell_s() const { return heading_horizon_s / static_cast<S>(kPolynomialHeadingCells); }
 
+  /// The file keys (trajectory.* with type: polynomial), units and ranges.
+  static constexpr const config::ParamTable& params();
+
   /// Walks [0, heading_horizon_s] and calls sink(theta) at every cell boundary (k = 0..cells).
   template <class Sink>
   HeadingWalkResult<S> walk(Sink&& sink) const {
@@ -78,30 +82,8 @@ struct PolynomialConfig {
                            true, sink);
   }
 
-  ConfigError check() const {
-    for (const S c : x_coeffs) {
-      if (!math::isfinite(c)) return {"x_coeffs", "finite numbers [m/s^k]"};
-    }
-    for (const S c : y_coeffs) {
-      if (!math::isfinite(c)) return {"y_coeffs", "finite numbers [m/s^k]"};
-    }
-    if (!(heading_horizon_s > S(0)) || !math::isfinite(heading_horizon_s)) {
-      return {"heading_horizon_s", "> 0 [s], finite"};
-    }
-    const HeadingWalkResult<S> r = walk([](S) {});
-    switch (r.status) {
-      case HeadingWalkStatus::kOk:
-        break;
-      case HeadingWalkStatus::kTooSlow:
-        return {"x_coeffs/y_coeffs", "reference speed >= 1e-3 m/s on [0, heading_horizon_s] (heading undefined at rest)"};
-      case HeadingWalkStatus::kTurnsTooFast:
-        return {"heading_horizon_s",
-                "small enough that |theta_r_dot| * heading_horizon_s / 1024 <= pi/2 (shorten the horizon)"};
-      case HeadingWalkStatus::kNotFinite:
-        return {"x_coeffs/y_coeffs", "a path whose derivatives stay finite on [0, heading_horizon_s]"};
-    }
-    return {};
-  }
+  /// The table's ranges, then the walk over [0, heading_horizon_s]: speed >= 1e-3 m/s, bounded turn per cell.
+  ConfigError check() const;
 
   template <class T>
   PolynomialConfig<T> cast() const {
@@ -114,6 +96,44 @@ struct PolynomialConfig {
     return o;
   }
 };
+
+template <class S>
+inline constexpr config::Param kPolynomialParams[] = {
+    config::list<&PolynomialConfig<S>::x_coeffs>("x_coeffs", "m/s^k", "",
+                                                 "c0, c1, ... of X_zr(t) = sum_k c_k t^k (up to degree 7)", 1,
+                                                 kPolynomialCoefficients)
+        .with_rule("such that the reference speed stays finite and >= 1e-3 m/s on [0, heading_horizon_s] (with y_coeffs)"),
+    config::list<&PolynomialConfig<S>::y_coeffs>("y_coeffs", "m/s^k", "", "c0, c1, ... of Y_zr(t)", 1,
+                                                 kPolynomialCoefficients),
+    config::number<&PolynomialConfig<S>::heading_horizon_s>(
+        "heading_horizon_s", "s", "> 0", "span [0, horizon] of the heading table and of the speed check")
+        .with_default_text("120, at least duration_s + 1")
+        .with_rule(">= duration_s, and small enough that |theta_r_dot| * heading_horizon_s / 1024 <= pi/2"),
+};
+
+template <class S>
+inline constexpr config::ParamTable kPolynomialTable{kPolynomialParams<S>};
+
+template <class S>
+constexpr const config::ParamTable& PolynomialConfig<S>::params() {
+  return kPolynomialTable<S>;
+}
+
+template <class S>
+ConfigError PolynomialConfig<S>::check() const {
+  if (const ConfigError e = config::check_params(*this); !e.ok()) return e;
+  const HeadingWalkResult<S> r = walk([](S) {});
+  switch (r.status) {
+    case HeadingWalkStatus::kOk:
+      break;
+    case HeadingWalkStatus::kTooSlow:
+    case HeadingWalkStatus::kNotFinite:
+      return config::rule_violation(params(), "x_coeffs");
+    case HeadingWalkStatus::kTurnsTooFast:
+      return config::rule_violation(params(), "heading_horizon_s");
+  }
+  return {};
+}
 
 template <class S>
 class PolynomialTrajectory final : public Trajectory<S> {

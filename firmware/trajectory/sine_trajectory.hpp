@@ -8,6 +8,7 @@
 #pragma once
 
 #include "config/config_error.hpp"
+#include "config/param_table.hpp"
 #include "math/rotation.hpp"
 #include "math/scalar_math.hpp"
 #include "trajectory/heading.hpp"
@@ -19,30 +20,49 @@ using config::ConfigError;
 
 template <class S>
 struct SineConfig {
-  S x0_m = S(0);          ///< X at t = 0 [m], finite
-  S y0_m = S(0);          ///< Y offset [m], finite
+  S x0_m = S(0);          ///< X at t = 0 [m]
+  S y0_m = S(0);          ///< Y offset [m]
   S vx_mps = S(0.5);      ///< forward rate of X [m/s], |vx| >= 1e-3 (paper b = 0.5)
-  S amplitude_m = S(3);   ///< A [m], finite (paper a = 3)
-  S w_radps = S(0.5);     ///< angular frequency w [rad/s], finite (paper b = 0.5)
-  S phase_rad = S(0);     ///< phase [rad], finite
+  S amplitude_m = S(3);   ///< A [m] (paper a = 3)
+  S w_radps = S(0.5);     ///< angular frequency w [rad/s] (paper b = 0.5)
+  S phase_rad = S(0);     ///< phase [rad]
 
-  ConfigError check() const {
-    if (!math::isfinite(x0_m)) return {"x0_m", "a finite number [m]"};
-    if (!math::isfinite(y0_m)) return {"y0_m", "a finite number [m]"};
-    if (!math::isfinite(vx_mps) || !(math::abs(vx_mps) >= min_reference_speed_mps<S>())) {
-      return {"vx_mps", "|vx_mps| >= 1e-3 m/s, finite (the heading needs a moving reference)"};
-    }
-    if (!math::isfinite(amplitude_m)) return {"amplitude_m", "a finite number [m]"};
-    if (!math::isfinite(w_radps)) return {"w_radps", "a finite number [rad/s]"};
-    if (!math::isfinite(phase_rad)) return {"phase_rad", "a finite number [rad]"};
-    return {};
-  }
+  /// The file keys (trajectory.* with type: sine), units and ranges.
+  static constexpr const config::ParamTable& params();
+  /// Finite values and |vx_mps| >= 1e-3 m/s (the heading needs a moving reference).
+  ConfigError check() const;
 
   template <class T>
   SineConfig<T> cast() const {
     return {T(x0_m), T(y0_m), T(vx_mps), T(amplitude_m), T(w_radps), T(phase_rad)};
   }
 };
+
+template <class S>
+inline constexpr config::Param kSineParams[] = {
+    config::number<&SineConfig<S>::x0_m>("x0_m", "m", "", "X at t = 0"),
+    config::number<&SineConfig<S>::y0_m>("y0_m", "m", "", "Y offset"),
+    config::number<&SineConfig<S>::vx_mps>("vx_mps", "m/s", "", "forward rate of X (paper b)")
+        .with_rule("such that |vx_mps| >= 1e-3 m/s (the heading needs a moving reference)"),
+    config::number<&SineConfig<S>::amplitude_m>("amplitude_m", "m", "", "amplitude A (paper a)"),
+    config::number<&SineConfig<S>::w_radps>("w_radps", "rad/s", "", "angular frequency w (paper b)"),
+    config::number<&SineConfig<S>::phase_rad>("phase_rad", "rad", "", "phase"),
+};
+
+template <class S>
+inline constexpr config::ParamTable kSineTable{kSineParams<S>};
+
+template <class S>
+constexpr const config::ParamTable& SineConfig<S>::params() {
+  return kSineTable<S>;
+}
+
+template <class S>
+ConfigError SineConfig<S>::check() const {
+  if (const ConfigError e = config::check_params(*this); !e.ok()) return e;
+  if (!(math::abs(vx_mps) >= min_reference_speed_mps<S>())) return config::rule_violation(params(), "vx_mps");
+  return {};
+}
 
 template <class S>
 class SineTrajectory final : public Trajectory<S> {

@@ -17,6 +17,7 @@
 #include <cstddef>
 
 #include "config/config_error.hpp"
+#include "config/param_table.hpp"
 #include "math/rotation.hpp"
 #include "math/scalar_math.hpp"
 #include "trajectory/heading.hpp"
@@ -29,43 +30,6 @@ using config::ConfigError;
 inline constexpr int kMaxWaypoints = 64;
 inline constexpr int kSplineHeadingCellsPerSegment = 16;
 
-namespace detail {
-
-inline constexpr int kWaypointFieldLength = 20;  // "waypoints[63].t_s" + NUL fits
-
-/// Field names "waypoints[i]", "waypoints[i].t_s", ".x_m", ".y_m", built at compile time so that a
-/// ConfigError can name a waypoint with a static string.
-struct WaypointFieldNames {
-  char whole[kMaxWaypoints][kWaypointFieldLength]{};
-  char t[kMaxWaypoints][kWaypointFieldLength]{};
-  char x[kMaxWaypoints][kWaypointFieldLength]{};
-  char y[kMaxWaypoints][kWaypointFieldLength]{};
-};
-
-constexpr void write_waypoint_field(char* out, int index, const char* suffix) {
-  int n = 0;
-  for (const char* p = "waypoints["; *p != '\0'; ++p) out[n++] = *p;
-  if (index >= 10) out[n++] = static_cast<char>('0' + index / 10);
-  out[n++] = static_cast<char>('0' + index % 10);
-  out[n++] = ']';
-  for (const char* p = suffix; *p != '\0'; ++p) out[n++] = *p;
-  out[n] = '\0';
-}
-
-constexpr WaypointFieldNames make_waypoint_field_names() {
-  WaypointFieldNames names;
-  for (int i = 0; i < kMaxWaypoints; ++i) {
-    write_waypoint_field(names.whole[i], i, "");
-    write_waypoint_field(names.t[i], i, ".t_s");
-    write_waypoint_field(names.x[i], i, ".x_m");
-    write_waypoint_field(names.y[i], i, ".y_m");
-  }
-  return names;
-}
-
-inline constexpr WaypointFieldNames kWaypointFieldNames = make_waypoint_field_names();
-
-}  // namespace detail
 
 template <class S>
 struct Waypoint {
@@ -96,26 +60,11 @@ struct SplineConfig {
     return false;
   }
 
-  /// Static checks (count, finiteness, increasing times). The speed and turn-rate checks need the built
-  /// spline and are made by SplineTrajectory::init().
-  ConfigError check() const {
-    if (count < 2 || count > kMaxWaypoints) return {"waypoints", "2 to 64 waypoints (kMaxWaypoints)"};
-    const auto& names = detail::kWaypointFieldNames;
-    for (int i = 0; i < count; ++i) {
-      const Waypoint<S>& w = waypoints[static_cast<std::size_t>(i)];
-      if (!math::isfinite(w.t_s)) return {names.t[i], "a finite number [s]"};
-      if (!math::isfinite(w.x_m)) return {names.x[i], "a finite number [m]"};
-      if (!math::isfinite(w.y_m)) return {names.y[i], "a finite number [m]"};
-      if (i > 0 && !(w.t_s > waypoints[static_cast<std::size_t>(i - 1)].t_s)) {
-        return {names.t[i], "> the previous waypoint's t_s (times strictly increasing)"};
-      }
-    }
-    if (start_velocity_given && !start_velocity_mps.allFinite()) {
-      return {"start_velocity_mps", "finite numbers [m/s]"};
-    }
-    if (end_velocity_given && !end_velocity_mps.allFinite()) return {"end_velocity_mps", "finite numbers [m/s]"};
-    return {};
-  }
+  /// The file keys (trajectory.* with type: spline), units and ranges.
+  static constexpr const config::ParamTable& params();
+  /// Static checks: the table's (count, finite values, t_s >= 0) and strictly increasing times. The speed and
+  /// turn-rate checks need the built spline and are made by SplineTrajectory::init().
+  ConfigError check() const;
 
   template <class T>
   SplineConfig<T> cast() const {
@@ -131,6 +80,50 @@ struct SplineConfig {
     return o;
   }
 };
+
+inline constexpr config::ParamColumn kWaypointColumns[] = {
+    {"t_s", "s", config::interval(">= 0")},
+    {"x_m", "m", config::interval("")},
+    {"y_m", "m", config::interval("")},
+};
+
+template <class S>
+inline constexpr config::Param kSplineParams[] = {
+    config::records<&SplineConfig<S>::waypoints, &SplineConfig<S>::count, &Waypoint<S>::t_s, &Waypoint<S>::x_m,
+                    &Waypoint<S>::y_m>("waypoints", "points [t_s, x_m, y_m] the reference passes through",
+                                       kWaypointColumns, 2, kMaxWaypoints)
+        .as_required()
+        .with_rule("such that t_s increases strictly from one waypoint to the next"),
+    config::list<&SplineConfig<S>::start_velocity_mps>("start_velocity_mps", "m/s", "",
+                                                       "z_r_dot at the first waypoint [vx, vy]", 2, 2)
+        .template given_by<&SplineConfig<S>::start_velocity_given>()
+        .with_default_text("the chord velocity of the first segment"),
+    config::list<&SplineConfig<S>::end_velocity_mps>("end_velocity_mps", "m/s", "",
+                                                     "z_r_dot at the last waypoint [vx, vy]", 2, 2)
+        .template given_by<&SplineConfig<S>::end_velocity_given>()
+        .with_default_text("the chord velocity of the last segment"),
+};
+
+template <class S>
+inline constexpr config::ParamTable kSplineTable{kSplineParams<S>};
+
+template <class S>
+constexpr const config::ParamTable& SplineConfig<S>::params() {
+  return kSplineTable<S>;
+}
+
+template <class S>
+ConfigError SplineConfig<S>::check() const {
+  if (const ConfigError e = config::check_params(*this); !e.ok()) return e;
+  for (int i = 1; i < count; ++i) {
+    if (!(waypoints[static_cast<std::size_t>(i)].t_s > waypoints[static_cast<std::size_t>(i - 1)].t_s)) {
+      ConfigError e = config::rule_violation(params(), "waypoints", i);
+      e.member = "t_s";
+      return e;
+    }
+  }
+  return {};
+}
 
 template <class S>
 class SplineTrajectory final : public Trajectory<S> {
@@ -211,7 +204,6 @@ class SplineTrajectory final : public Trajectory<S> {
 
     // Heading table: kSplineHeadingCellsPerSegment cells per segment, walked densely.
     table_.clear();
-    const auto& names = detail::kWaypointFieldNames;
     for (int i = 0; i < n - 1; ++i) {
       const Segment& s = segments_[idx(i)];
       const S t0 = t_[idx(i)];
@@ -222,16 +214,16 @@ class SplineTrajectory final : public Trajectory<S> {
                           theta_start, i == 0, [this](S theta) { table_.push(theta); });
       if (r.status != HeadingWalkStatus::kOk) {
         failure_time_s_ = r.t_s;
-        switch (r.status) {
-          case HeadingWalkStatus::kTooSlow:
-            return {names.whole[i],
-                    "reference speed >= 1e-3 m/s from this waypoint to the next (heading undefined at rest; "
-                    "check repeated positions and end velocities)"};
-          case HeadingWalkStatus::kTurnsTooFast:
-            return {names.whole[i], "heading turn <= pi/2 per 1/16 of the segment to the next waypoint"};
-          default:
-            return {names.whole[i], "a spline whose derivatives stay finite to the next waypoint"};
+        ConfigError failure{"waypoints", "such that the spline's derivatives stay finite to the next waypoint"};
+        if (r.status == HeadingWalkStatus::kTooSlow) {
+          failure.allowed =
+              "such that the reference speed stays >= 1e-3 m/s from this waypoint to the next (the heading is "
+              "undefined at rest; check repeated positions and end velocities)";
+        } else if (r.status == HeadingWalkStatus::kTurnsTooFast) {
+          failure.allowed = "such that the heading turns <= pi/2 per 1/16 of the segment to the next waypoint";
         }
+        failure.index = i;
+        return failure;
       }
     }
     n_ = n;

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "config/config_error.hpp"
+#include "config/param_table.hpp"
 #include "trajectory/circle_trajectory.hpp"
 #include "trajectory/polynomial_trajectory.hpp"
 #include "trajectory/sine_trajectory.hpp"
@@ -14,49 +15,33 @@ namespace skid::trajectory {
 
 enum class TrajectoryKind : std::uint8_t { kCircle = 0, kPolynomial = 1, kSine = 2, kSpline = 3 };
 
+inline constexpr const char* kTrajectoryKindNames[] = {"circle", "polynomial", "sine", "spline"};
+
 constexpr const char* to_string(TrajectoryKind k) {
-  switch (k) {
-    case TrajectoryKind::kCircle:
-      return "circle";
-    case TrajectoryKind::kPolynomial:
-      return "polynomial";
-    case TrajectoryKind::kSine:
-      return "sine";
-    case TrajectoryKind::kSpline:
-      return "spline";
-  }
-  return "?";
+  const auto i = static_cast<unsigned>(k);
+  return i < 4 ? kTrajectoryKindNames[i] : "?";
 }
 
 template <class S>
 struct TrajectoryConfig {
-  TrajectoryKind kind = TrajectoryKind::kCircle;
-  CircleConfig<S> circle{};          ///< used when kind == kCircle (default: paper 4.1 with Wr = 1)
-  PolynomialConfig<S> polynomial{};  ///< used when kind == kPolynomial (default: paper 4.2)
-  SineConfig<S> sine{};              ///< used when kind == kSine (default: paper 4.3)
-  SplineConfig<S> spline{};          ///< used when kind == kSpline (default: empty, must be filled)
+  TrajectoryKind type = TrajectoryKind::kCircle;
+  CircleConfig<S> circle{};          ///< used when type == kCircle (default: paper 4.1 with Wr = 1)
+  PolynomialConfig<S> polynomial{};  ///< used when type == kPolynomial (default: paper 4.2)
+  SineConfig<S> sine{};              ///< used when type == kSine (default: paper 4.3)
+  SplineConfig<S> spline{};          ///< used when type == kSpline (default: empty, must be filled)
 
-  /// Checks the active kind's parameters only. The field is named relative to that sub-config
-  /// ("rc_m", "waypoints[3].t_s"); prefix it with to_string(kind) when reporting. The spline's speed and
-  /// turn-rate checks need the built spline and come from AnyTrajectory::init().
-  ConfigError check() const {
-    switch (kind) {
-      case TrajectoryKind::kCircle:
-        return circle.check();
-      case TrajectoryKind::kPolynomial:
-        return polynomial.check();
-      case TrajectoryKind::kSine:
-        return sine.check();
-      case TrajectoryKind::kSpline:
-        return spline.check();
-    }
-    return {"kind", "circle, polynomial, sine or spline"};
-  }
+  /// The file's `trajectory` mapping: `type` and the keys of that type's config, in the same mapping.
+  static constexpr const config::ParamTable& params();
+
+  /// Checks the active type's parameters only; the error names the key as the file writes it inside
+  /// `trajectory` ("radius_m", "waypoints[3].t_s"). The spline's speed and turn-rate checks need the built
+  /// spline and come from AnyTrajectory::init().
+  ConfigError check() const { return config::check_params(*this); }
 
   template <class T>
   TrajectoryConfig<T> cast() const {
     TrajectoryConfig<T> o;
-    o.kind = kind;
+    o.type = type;
     o.circle = circle.template cast<T>();
     o.polynomial = polynomial.template cast<T>();
     o.sine = sine.template cast<T>();
@@ -64,5 +49,23 @@ struct TrajectoryConfig {
     return o;
   }
 };
+
+template <class S>
+inline constexpr config::Param kTrajectoryParams[] = {
+    config::choice<&TrajectoryConfig<S>::type>("type", kTrajectoryKindNames, "the reference (docs/trajectories.md)")
+        .as_required(),
+    config::inline_section<&TrajectoryConfig<S>::circle>().only_with("type", TrajectoryKind::kCircle),
+    config::inline_section<&TrajectoryConfig<S>::polynomial>().only_with("type", TrajectoryKind::kPolynomial),
+    config::inline_section<&TrajectoryConfig<S>::sine>().only_with("type", TrajectoryKind::kSine),
+    config::inline_section<&TrajectoryConfig<S>::spline>().only_with("type", TrajectoryKind::kSpline),
+};
+
+template <class S>
+inline constexpr config::ParamTable kTrajectoryTable{kTrajectoryParams<S>};
+
+template <class S>
+constexpr const config::ParamTable& TrajectoryConfig<S>::params() {
+  return kTrajectoryTable<S>;
+}
 
 }  // namespace skid::trajectory

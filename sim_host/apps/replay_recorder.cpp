@@ -106,14 +106,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const long samples = argc == 4 ? std::strtol(argv[3], nullptr, 10) : 340;
-  const long steps = std::lround(sc.duration_s / sc.timing.substep_s);
+  const long steps = std::lround(sc.robot.duration_s / sc.timing.substep_s);
   if (samples <= 0 || steps % samples != 0) {
     std::fprintf(stderr, "SAMPLES must divide %ld substeps of %g s\n", steps, sc.timing.substep_s);
     return 2;
   }
-  sc.log_period_s = sc.duration_s / static_cast<double>(samples);
+  sc.robot.output.log_period_s = sc.robot.duration_s / static_cast<double>(samples);
   const ControllerModel<double> cm = sc.controller_model();
-  const IolGains<double>& gains = sc.iol;
+  const IolGains<double>& gains = sc.robot.controllers.iol;
   IolController<double> ctrl(cm, gains);
   Recorder rec;
   const skid::sim::RunResult run = skid::sim::run_scenario(sc, skid::sim::Mode::kPaper, ctrl, &rec);
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
                "  double u[2];      // F1 [N], F2 [N m] of the double controller\n"
                "  double du_in[2];  // first-order effect of rounding the inputs to float [N, N m]\n"
                "};\n\n",
-               sc.name.c_str(), sc.timing.substep_s);
+               sc.robot.name, sc.timing.substep_s);
   std::fprintf(out,
                "// Controller configuration of the recording.\n"
                "inline constexpr double kMuHat = %.17g, kFrHat = %.17g, kBetaHat = %.17g;\n"
@@ -170,6 +170,6 @@ int main(int argc, char** argv) {
     std::perror(argv[2]);
     return 1;
   }
-  std::printf("%s: %ld samples of %s\n", argv[2], n, sc.name.c_str());
+  std::printf("%s: %ld samples of %s\n", argv[2], n, sc.robot.name);
   return 0;
 }

@@ -1,7 +1,7 @@
 // skid-plant: the emulated robot seen from the bus (four CiA 402 drives, the localization node and the
 // plant), for the host-in-the-loop runs against skid-fw (docs/hil.md).
 //
-//   skid-plant SCENARIO_FILE [--iface vcan0] [--controller iol|dfl|backstepping] [--out DIR]
+//   skid-plant SCENARIO_FILE [--iface NAME (default: the scenario's can.interface)] [--controller iol|dfl|backstepping] [--out DIR]
 //              [--exit-on-stop] [--idle-timeout-s S] [--ready-file PATH] [--node-ids 1,2,3,4,16] [--realtime]
 //
 // Writes <DIR>/<scenario>_<controller>_firmware.plant.csv (the controller only names the file) and
@@ -24,7 +24,9 @@
 #include "hal/linux/posix_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
 #include "scenario/scenario_parser.hpp"
-#include "sim/firmware_setup.hpp"
+#include "app/robot_config.hpp"
+#include "config_file/param_text.hpp"
+#include "config_file/robot_file.hpp"
 
 namespace {
 
@@ -41,7 +43,7 @@ int usage_error(const std::string& msg) {
 }
 
 int run(int argc, char** argv) {
-  std::string file, iface = "vcan0", controller = "iol", out, ready_file, node_ids;
+  std::string file, iface, controller = "iol", out, ready_file, node_ids;
   bool exit_on_stop = false, wall_heartbeats = false;
   double idle_s = 0;
   for (int i = 1; i < argc; ++i) {
@@ -66,11 +68,9 @@ int run(int argc, char** argv) {
     else return usage_error("more than one scenario file given");
   }
   if (file.empty()) return usage_error("missing SCENARIO_FILE");
-  if (controller != "iol" && controller != "dfl" && controller != "backstepping")
+  control::ControllerKind kind = control::ControllerKind::kIol;
+  if (!control::parse_controller_kind(controller.c_str(), kind))
     return usage_error("--controller must be iol, dfl or backstepping (got '" + controller + "')");
-  std::uint8_t ids[5] = {1, 2, 3, 4, 16};
-  if (!node_ids.empty() && !sim::parse_node_ids(node_ids, ids))
-    return usage_error("--node-ids must be five node IDs 1..127: drives 1..4, localization (got '" + node_ids + "')");
 
   sim::Scenario sc;
   try {
@@ -79,15 +79,23 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "skid-plant: %s\n", e.what());
     return 2;
   }
-  const canopen::RobotBusLayout layout = sim::firmware_layout(sc, ids, ids[4]);
-  emu::RobotEmulator robot(sc, layout, sim::firmware_period_us(sc));
+  if (!node_ids.empty() && !config_file::parse_node_ids(node_ids, sc.robot.can))
+    return usage_error("--node-ids must be five node IDs 1..127: drives 1..4, localization (got '" + node_ids + "')");
+  if (const config::ConfigError e = sc.robot.can.check(); !e.ok())
+    return usage_error("--node-ids: " + config_file::error_path(e.in_section("can")) + " must be " + e.allowed);
+  if (iface.empty()) iface = sc.robot.can.interface;
+  const canopen::RobotBusLayout layout = app::bus_layout(sc.robot);
+  emu::RobotEmulator robot(sc, layout, sc.robot.timing.period_us());
 
-  sim::CsvFile csv;
+  csv::File csv;
   sim::PlantCsvObserver logger(csv);
   std::string csv_path;
   if (!out.empty()) {
-    ::mkdir(out.c_str(), 0755);
-    csv_path = out + "/" + sc.name + "_" + controller + "_firmware.plant.csv";
+    if (::mkdir(out.c_str(), 0755) != 0 && errno != EEXIST) {
+      std::fprintf(stderr, "skid-plant: cannot create %s: %s\n", out.c_str(), std::strerror(errno));
+      return 1;
+    }
+    csv_path = out + "/" + sc.robot.name + "_" + control::to_string(kind) + "_firmware.plant.csv";
     if (!csv.open(csv_path)) {
       std::fprintf(stderr, "skid-plant: %s: %s\n", csv_path.c_str(), std::strerror(errno));
       return 1;
@@ -107,7 +115,7 @@ int run(int argc, char** argv) {
   hal::SocketCanBus& bus = *opened.bus;
   app::BusFrameSink sink(bus);
   if (wall_heartbeats) robot.set_heartbeat_clock(&clock);
-  std::printf("skid-plant: %s listening on %s\n", sc.name.c_str(), iface.c_str());
+  std::printf("skid-plant: %s listening on %s\n", sc.robot.name, iface.c_str());
   std::fflush(stdout);
   if (!ready_file.empty()) std::ofstream(ready_file) << "ready\n";
 
@@ -137,7 +145,7 @@ int run(int argc, char** argv) {
     return 1;
   }
   const emu::EmulatorResult r = robot.result();
-  std::printf("%-18s %-13s %-8s ", sc.name.c_str(), controller.c_str(), "firmware");
+  std::printf("%-18s %-13s %-8s ", sc.robot.name, control::to_string(kind), "firmware");
   if (r.completed)
     std::printf("RMS p~x %.4f m  p~y %.4f m  p~theta %.4f rad  (%llu SYNC, %llu frames received)\n", r.rms[0], r.rms[1],
                 r.rms[2], static_cast<unsigned long long>(robot.syncs()), static_cast<unsigned long long>(frames));

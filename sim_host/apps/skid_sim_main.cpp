@@ -108,10 +108,9 @@ int cmd_run(int argc, char** argv) {
   }
   if (file.empty()) return usage_error("run needs a SCENARIO_FILE");
   std::vector<ControllerKind> kinds;
-  if (controller == "iol") kinds = {ControllerKind::kIol};
-  else if (controller == "dfl") kinds = {ControllerKind::kDfl};
-  else if (controller == "backstepping") kinds = {ControllerKind::kBackstepping};
-  else if (controller == "all") kinds = {ControllerKind::kDfl, ControllerKind::kBackstepping, ControllerKind::kIol};
+  ControllerKind one = ControllerKind::kIol;
+  if (controller == "all") kinds = {ControllerKind::kDfl, ControllerKind::kBackstepping, ControllerKind::kIol};
+  else if (skid::control::parse_controller_kind(controller.c_str(), one)) kinds = {one};
   else return usage_error("--controller must be one of iol, dfl, backstepping, all (got '" + controller + "')");
   if (mode != "paper" && mode != "firmware") return usage_error("--mode must be paper or firmware (got '" + mode + "')");
 
@@ -129,7 +128,7 @@ int cmd_run(int argc, char** argv) {
     const auto r = skid::sim::run_one(sc, k, mode == "paper" ? Mode::kPaper : Mode::kFirmware, out);
     print_result(r);
     if (!r.result.completed) {
-      std::fprintf(stderr, "skid-sim: %s with %s: %s\n", sc.name.c_str(), skid::control::to_string(k),
+      std::fprintf(stderr, "skid-sim: %s with %s: %s\n", sc.robot.name, skid::control::to_string(k),
                    r.result.failure.c_str());
       rc = 3;
     }
@@ -208,7 +207,7 @@ int cmd_paper(int argc, char** argv) {
     print_result(j.firmware);
     in.paper_runs.push_back(j.paper);
     in.firmware_runs.push_back(j.firmware);
-    if (sweep) in.rates.push_back({j.sc->name, j.kind, j.sweep});
+    if (sweep) in.rates.push_back({j.sc->robot.name, j.kind, j.sweep});
   }
   const std::string md = skid::sim::paper_report_markdown(in);
   std::printf("\n%s", md.c_str());

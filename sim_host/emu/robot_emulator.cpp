@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "canopen/301/nmt.hpp"
 #include "canopen/301/sync.hpp"
@@ -13,16 +15,18 @@ namespace skid::emu {
 RobotEmulator::RobotEmulator(const sim::Scenario& sc, const canopen::RobotBusLayout& layout, std::uint32_t period_us)
     : sc_(sc),
       layout_(layout),
-      plant_(sc.vehicle, sc.plant_beta, sc.terrain),
-      robot_(plant_, sim::RobotPlantConfig{sc.timing.substep_s, sc.torque_limits, sc.motor}, sc.initial_state),
+      plant_(sc.robot.vehicle, sc.plant.beta, sc.terrain),
+      robot_(plant_, sim::RobotPlantConfig{sc.timing.substep_s, sc.robot.motor}, sc.initial_state),
       period_s_(static_cast<double>(period_us) * 1e-6),
       substeps_(static_cast<int>(std::llround(period_s_ / sc.timing.substep_s))),
-      cycles_(static_cast<std::uint64_t>(std::llround(sc.duration_s / period_s_))),
-      log_every_(static_cast<std::uint64_t>(std::max<long long>(1, std::llround(sc.log_period_s / period_s_)))),
-      acc_(sc.rms_t0_s, sc.rms_t1_s) {
-  traj_.init(sc.trajectory);
+      cycles_(static_cast<std::uint64_t>(std::llround(sc.robot.duration_s / period_s_))),
+      log_every_(static_cast<std::uint64_t>(std::max<long long>(1, std::llround(sc.robot.output.log_period_s / period_s_)))),
+      acc_(sc.metrics.rms_window_s[0], sc.metrics.rms_window_s[1]) {
+  // The scenario was checked when it was read, its trajectory built once: a failure here is a caller's bug.
+  if (const config::ConfigError e = traj_.init(sc.robot.trajectory); !e.ok())
+    throw std::invalid_argument(std::string("RobotEmulator: the scenario's trajectory is invalid: ") + e.field);
   for (int w = 0; w < canopen::kWheelCount; ++w)
-    drive_[w] = std::make_unique<DriveEmulator>(layout.drive_node[w], sc.motor.rated_torque_nm);
+    drive_[w] = std::make_unique<DriveEmulator>(layout.drive_node[w], sc.robot.motor.rated_torque_nm);
   loc_ = std::make_unique<LocalizationEmulator>(layout.localization_node);
   loc_->set_state(robot_.state());
 }
@@ -52,10 +56,10 @@ void RobotEmulator::on_frame(const hal::CanFrame& frame, canopen::FrameSink& sin
 }
 
 bool RobotEmulator::track(double t_s, const sim::State& x) {
-  const Eigen::Vector3d pt = model::point_pose(sc_.vehicle, x) - traj_.sample(t_s).p;  // eq. (8)
+  const Eigen::Vector3d pt = model::point_pose(sc_.robot.vehicle, x) - traj_.sample(t_s).p;  // eq. (8)
   acc_.add(t_s, pt);
   t_end_s_ = t_s;
-  const std::string why = sim::divergence_reason(sc_.bounds, x, pt);
+  const std::string why = sim::divergence_reason(sc_.divergence, x, pt);
   if (why.empty()) return true;
   char buf[64];
   std::snprintf(buf, sizeof buf, "diverged at t = %.4f s: ", t_s);
@@ -70,7 +74,7 @@ void RobotEmulator::sample() {
   s.k = k_;
   s.t_s = static_cast<double>(k_) * period_s_;
   s.truth = robot_.state();
-  s.p_tilde = model::point_pose(sc_.vehicle, s.truth) - traj_.sample(s.t_s).p;
+  s.p_tilde = model::point_pose(sc_.robot.vehicle, s.truth) - traj_.sample(s.t_s).p;
   s.torque_applied = robot_.applied_torques();
   s.u_applied = robot_.applied_input();
   s.friction = plant_.friction_at(s.truth);

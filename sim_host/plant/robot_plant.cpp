@@ -12,7 +12,7 @@ std::array<double, 4> RobotPlant::wheel_speeds_radps() const {
 }
 
 void RobotPlant::update_applied() {
-  if (config_.torque_limits) {
+  if (config_.motor.enabled) {
     const std::array<double, 4> speed = wheel_speeds_radps();
     for (int i = 0; i < 4; ++i) applied_.nm[i] = config_.motor.limit(targets_.nm[i], speed[static_cast<std::size_t>(i)]);
   } else {

@@ -8,15 +8,14 @@
 #include <array>
 
 #include "model/input_map.hpp"
-#include "plant/motor_model.hpp"
+#include "model/motor_envelope.hpp"
 #include "plant/plant.hpp"
 
 namespace skid::sim {
 
 struct RobotPlantConfig {
-  double substep_s = 1e-4;        ///< RK4 substep [s]
-  bool torque_limits = true;      ///< apply the motor model's envelope
-  MotorModel motor;
+  double substep_s = 1e-4;                 ///< RK4 substep [s]
+  model::MotorEnvelope<double> motor;      ///< applied when motor.enabled
 };
 
 class RobotPlant {

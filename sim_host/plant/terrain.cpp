@@ -21,23 +21,34 @@ double bilinear(const std::vector<double>& v, int nx, int ny, double fx, double 
 }  // namespace
 
 FrictionAt TerrainMap::at(double X_m, double Y_m) const {
-  switch (kind) {
-    case Kind::kConstant:
-      return {mu0, fr0};
-    case Kind::kBump: {
-      const double d = X_m - bump_center_x_m;
-      const double shape = 1.0 + bump_amplitude_per_m * d * std::exp(-bump_width_per_m2 * d * d);  // section 4.2
-      return {mu0 * shape, fr0 * shape};
+  switch (type) {
+    case TerrainType::kConstant:
+      return {mu, fr};
+    case TerrainType::kBump: {
+      const double d = X_m - center_x_m;
+      const double shape = 1.0 + amplitude_per_m * d * std::exp(-width_per_m2 * d * d);  // section 4.2
+      return {mu * shape, fr * shape};
     }
-    case Kind::kStep:
-      return X_m < step_x_m ? FrictionAt{mu0, fr0} : FrictionAt{mu1, fr1};  // section 4.3
-    case Kind::kGrid: {
-      const double fx = (X_m - grid_x0_m) / grid_dx_m;
-      const double fy = (Y_m - grid_y0_m) / grid_dy_m;
-      return {bilinear(grid_mu, grid_nx, grid_ny, fx, fy), bilinear(grid_fr, grid_nx, grid_ny, fx, fy)};
+    case TerrainType::kStep:
+      return X_m < step_x_m ? FrictionAt{mu, fr} : FrictionAt{mu_after, fr_after};  // section 4.3
+    case TerrainType::kGrid: {
+      const double fx = (X_m - x0_m) / dx_m;
+      const double fy = (Y_m - y0_m) / dy_m;
+      return {bilinear(mu_values, nx, ny, fx, fy), bilinear(fr_values, nx, ny, fx, fy)};
     }
   }
-  return {mu0, fr0};
+  return {mu, fr};
+}
+
+
+config::ConfigError TerrainMap::check() const {
+  if (const config::ConfigError e = config::check_params(*this); !e.ok()) return e;
+  if (type == TerrainType::kGrid) {
+    const std::size_t n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+    if (mu_values.size() != n) return config::rule_violation(params(), "mu_values");
+    if (fr_values.size() != n) return config::rule_violation(params(), "fr_values");
+  }
+  return {};
 }
 
 }  // namespace skid::sim

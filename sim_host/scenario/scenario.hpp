@@ -1,17 +1,16 @@
-// Everything one simulated run needs, as read from a scenario file (scenario_parser.hpp).
+// Everything one simulated run needs, as read from a scenario file (scenario_parser.hpp): the robot's
+// configuration (app::RobotConfig, the keys a robot file has: embedded in the scenario or included with
+// `robot: FILE`) and the plant around it. Field names are the file's keys.
 #pragma once
 
+#include <array>
 #include <string>
 
-#include "control/backstepping_controller.hpp"
+#include "app/robot_config.hpp"
+#include "config/param_table.hpp"
 #include "control/controller_model.hpp"
-#include "control/dfl_controller.hpp"
-#include "control/iol_controller.hpp"
-#include "model/vehicle_params.hpp"
 #include "model/vehicle_state.hpp"
-#include "plant/motor_model.hpp"
 #include "plant/terrain.hpp"
-#include "trajectory/trajectory_config.hpp"
 
 namespace skid::sim {
 
@@ -19,48 +18,117 @@ enum class Mode { kPaper, kFirmware };
 
 const char* to_string(Mode m);
 
-struct Timing {
-  double substep_s = 1e-4;          ///< plant RK4 substep [s]
-  double rate_hz = 500.0;           ///< firmware-mode control rate [Hz]; the period must be a whole number of substeps
-  int actuation_delay_periods = 0;  ///< 0 or 1 (docs/timing.md)
+/// The scope of the robot's keys within a scenario (config::Param::scope): an included robot file may give
+/// these keys only, the scenario file all.
+inline constexpr unsigned kRobotScope = 1;
 
-  int substeps_per_period() const;
+struct PlantParams {
+  double beta = 100.0;  ///< beta of the plant's friction (5)-(7) [s/m]
+
+  static constexpr const config::ParamTable& params();
+  config::ConfigError check() const { return config::check_params(*this); }
 };
+
+inline constexpr config::Param kPlantParams[] = {
+    config::number<&PlantParams::beta>("beta", "s/m", "> 0", "beta of the plant's friction (5)-(7)"),
+};
+inline constexpr config::ParamTable kPlantTable{kPlantParams};
+constexpr const config::ParamTable& PlantParams::params() { return kPlantTable; }
+
+struct PlantTiming {
+  double substep_s = 1e-4;  ///< plant RK4 substep [s]; the control period is a whole number of them
+
+  static constexpr const config::ParamTable& params();
+  config::ConfigError check() const { return config::check_params(*this); }
+};
+
+inline constexpr config::Param kPlantTimingParams[] = {
+    config::number<&PlantTiming::substep_s>("substep_s", "s", "[1e-6, 1e-2]", "plant RK4 step")
+        .with_rule("such that 1 / timing.rate_hz and output.log_period_s are whole multiples of it"),
+};
+inline constexpr config::ParamTable kPlantTimingTable{kPlantTimingParams};
+constexpr const config::ParamTable& PlantTiming::params() { return kPlantTimingTable; }
+
+struct Metrics {
+  std::array<double, 2> rms_window_s{0.0, 20.0};  ///< [t0, t1] of the RMS errors [s]; default [0, duration_s]
+
+  static constexpr const config::ParamTable& params();
+  config::ConfigError check() const { return config::check_params(*this); }
+};
+
+inline constexpr config::Param kMetricsParams[] = {
+    config::list<&Metrics::rms_window_s>("rms_window_s", "s", ">= 0", "[t0, t1] of the RMS errors", 2, 2)
+        .with_default_text("[0, duration_s]")
+        .with_rule("t0 < t1 <= duration_s"),
+};
+inline constexpr config::ParamTable kMetricsTable{kMetricsParams};
+constexpr const config::ParamTable& Metrics::params() { return kMetricsTable; }
 
 /// Bounds beyond which a run is declared diverged.
 struct DivergenceBounds {
   double max_speed_mps = 100.0;           ///< |vx|, |vy|
   double max_yaw_rate_radps = 100.0;      ///< |omega|
   double max_position_error_m = 100.0;    ///< |z - z_r|
+
+  static constexpr const config::ParamTable& params();
+  config::ConfigError check() const { return config::check_params(*this); }
 };
+
+inline constexpr config::Param kDivergenceParams[] = {
+    config::number<&DivergenceBounds::max_speed_mps>("max_speed_mps", "m/s", "> 0",
+                                                     "a run stops (exit code 3) beyond this |vx| or |vy|"),
+    config::number<&DivergenceBounds::max_yaw_rate_radps>("max_yaw_rate_radps", "rad/s", "> 0",
+                                                          "... beyond this |omega|"),
+    config::number<&DivergenceBounds::max_position_error_m>("max_position_error_m", "m", "> 0",
+                                                            "... beyond this |z - z_r|"),
+};
+inline constexpr config::ParamTable kDivergenceTable{kDivergenceParams};
+constexpr const config::ParamTable& DivergenceBounds::params() { return kDivergenceTable; }
+
+/// The initial state's keys, entries of model::StateVector.
+inline constexpr config::Param kInitialStateParams[] = {
+    config::element<model::StateVector<double>, model::kX>("X_m", "m", "", "X of the centre of mass G"),
+    config::element<model::StateVector<double>, model::kY>("Y_m", "m", "", "Y of G"),
+    config::element<model::StateVector<double>, model::kTheta>("theta_rad", "rad", "", "heading theta"),
+    config::element<model::StateVector<double>, model::kVx>("vx_mps", "m/s", "", "body velocity vx"),
+    config::element<model::StateVector<double>, model::kVy>("vy_mps", "m/s", "", "body velocity vy"),
+    config::element<model::StateVector<double>, model::kOmega>("omega_radps", "rad/s", "", "yaw rate omega"),
+};
+inline constexpr config::ParamTable kInitialStateTable{kInitialStateParams};
 
 struct Scenario {
-  std::string name;
+  app::RobotConfig robot;   ///< the robot part: name, duration_s, vehicle, ..., output (docs/robot-config.md)
+  std::string robot_file;   ///< `robot:` the robot file whose keys this scenario includes, as written ("" none)
   std::string description;
-  double duration_s = 20.0;
-
-  model::VehicleParams<double> vehicle;
-  double plant_beta = 100.0;            ///< beta of the plant's friction (5)-(7)
+  PlantParams plant;
+  PlantTiming timing;
   TerrainMap terrain;
   model::StateVector<double> initial_state = model::StateVector<double>::Zero();
+  Metrics metrics;
+  DivergenceBounds divergence;
 
-  trajectory::TrajectoryConfig<double> trajectory;
+  static constexpr const config::ParamTable& params();
+  /// The robot's check, the plant's ranges, and the rules between them: the control period and the log period
+  /// are whole multiples of the substep, the RMS window lies within the run.
+  config::ConfigError check() const;
 
-  model::FrictionCoefficients<double> estimates;  ///< mu_hat, fr_hat, beta_hat of every controller
-  control::IolGains<double> iol;
-  control::DflGains<double> dfl;
-  control::BacksteppingGains<double> backstepping;
-
-  Timing timing;
-  bool torque_limits = true;  ///< firmware mode: apply the motor model
-  MotorModel motor;
-
-  double rms_t0_s = 0.0;  ///< window of the RMS errors [s]
-  double rms_t1_s = 20.0;
-  DivergenceBounds bounds;
-  double log_period_s = 0.01;  ///< CSV row spacing [s]
-
-  control::ControllerModel<double> controller_model() const { return {vehicle, estimates}; }
+  control::ControllerModel<double> controller_model() const { return robot.controller_model(); }
 };
+
+inline constexpr config::Param kScenarioParams[] = {
+    config::inline_section<&Scenario::robot>().with_scope(kRobotScope),
+    config::text<&Scenario::robot_file>(
+        "robot", "a robot file whose keys the scenario includes (relative to the scenario file)", false),
+    config::text<&Scenario::description>("description", "free text", false),
+    config::section<&Scenario::plant>("plant", "the simulated vehicle's friction"),
+    config::section<&Scenario::timing>("timing", "the plant's integration step"),
+    config::section<&Scenario::terrain>("terrain", "friction under the vehicle: mu(X, Y), f_r(X, Y)"),
+    config::section<&Scenario::initial_state>("initial_state", "the plant's state at t = 0", kInitialStateTable)
+        .as_required(),
+    config::section<&Scenario::metrics>("metrics", "what the summary reports"),
+    config::section<&Scenario::divergence>("divergence", "when a run is declared diverged"),
+};
+inline constexpr config::ParamTable kScenarioTable{kScenarioParams};
+constexpr const config::ParamTable& Scenario::params() { return kScenarioTable; }
 
 }  // namespace skid::sim

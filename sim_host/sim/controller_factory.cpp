@@ -9,11 +9,11 @@ namespace skid::sim {
 std::unique_ptr<control::TrackingController<double>> make_controller(const Scenario& sc, control::ControllerKind kind) {
   switch (kind) {
     case control::ControllerKind::kIol:
-      return std::make_unique<control::IolController<double>>(sc.controller_model(), sc.iol);
+      return std::make_unique<control::IolController<double>>(sc.controller_model(), sc.robot.controllers.iol);
     case control::ControllerKind::kDfl:
-      return std::make_unique<control::DflController<double>>(sc.controller_model(), sc.dfl);
+      return std::make_unique<control::DflController<double>>(sc.controller_model(), sc.robot.controllers.dfl);
     case control::ControllerKind::kBackstepping:
-      return std::make_unique<control::BacksteppingController<double>>(sc.controller_model(), sc.backstepping);
+      return std::make_unique<control::BacksteppingController<double>>(sc.controller_model(), sc.robot.controllers.backstepping);
   }
   return nullptr;
 }

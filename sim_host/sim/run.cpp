@@ -14,7 +14,7 @@
 #include "bus/in_memory_bus.hpp"
 #include "emu/robot_emulator.hpp"
 #include "hal/lockstep/lockstep_clock.hpp"
-#include "sim/firmware_setup.hpp"
+#include "app/robot_config.hpp"
 
 namespace skid::sim {
 namespace {
@@ -28,13 +28,14 @@ Eigen::Vector3d pose_error(const model::VehicleParams<double>& vp, const State& 
 
 class RunBookkeeping {
  public:
-  RunBookkeeping(const Scenario& sc, RunResult& r) : sc_(sc), r_(r), acc_(sc.rms_t0_s, sc.rms_t1_s) {}
+  RunBookkeeping(const Scenario& sc, RunResult& r)
+      : sc_(sc), r_(r), acc_(sc.metrics.rms_window_s[0], sc.metrics.rms_window_s[1]) {}
 
   /// Accumulates the error at t and checks divergence; false (and the failure recorded) if diverged.
   bool track(double t, const State& x, const Eigen::Vector3d& p_tilde) {
     acc_.add(t, p_tilde);
     r_.t_end_s = t;
-    const std::string why = divergence_reason(sc_.bounds, x, p_tilde);
+    const std::string why = divergence_reason(sc_.divergence, x, p_tilde);
     if (!why.empty()) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "diverged at t = %.4f s: ", t);
@@ -65,17 +66,27 @@ class RunBookkeeping {
 
 int steps_for(double duration_s, double step_s) { return static_cast<int>(std::llround(duration_s / step_s)); }
 
+/// The scenario's trajectory, checked when the scenario was read; false (and the run failed) if it is not.
+bool init_trajectory(trajectory::AnyTrajectory<double>& traj, const Scenario& sc, RunResult& result) {
+  const config::ConfigError e = traj.init(sc.robot.trajectory);
+  if (e.ok()) return true;
+  result.completed = false;
+  result.failure = std::string("invalid trajectory: ") + e.field + " must be " + e.allowed;
+  return false;
+}
+
 RunResult run_paper(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
   RunResult result;
   RunBookkeeping book(sc, result);
-  const Plant plant(sc.vehicle, sc.plant_beta, sc.terrain);
+  const model::VehicleParams<double>& vehicle = sc.robot.vehicle;
+  const Plant plant(vehicle, sc.plant.beta, sc.terrain);
   trajectory::AnyTrajectory<double> traj;
-  traj.init(sc.trajectory);
+  if (!init_trajectory(traj, sc, result)) return result;
   const auto& ref_of = traj.get();
 
   const double h = sc.timing.substep_s;
-  const int n = steps_for(sc.duration_s, h);
-  const int log_every = std::max(1, steps_for(sc.log_period_s, h));
+  const int n = steps_for(sc.robot.duration_s, h);
+  const int log_every = std::max(1, steps_for(sc.robot.output.log_period_s, h));
   const int nc = ctrl.state_dim();
 
   State x = sc.initial_state;
@@ -88,7 +99,7 @@ RunResult run_paper(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
     const auto ref1 = ref_of.sample(t);
     Ctrl::State dc1 = Ctrl::State::Zero();
     const auto out1 = ctrl.evaluate(ref1, x, xc, &dc1);
-    const Eigen::Vector3d pt = pose_error(sc.vehicle, x, ref1);
+    const Eigen::Vector3d pt = pose_error(vehicle, x, ref1);
     book.control(out1);
     if (obs != nullptr && i % log_every == 0) {
       RunSample s;
@@ -97,7 +108,7 @@ RunResult run_paper(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
       s.measured = x;
       s.control = out1;
       s.torque_command = model::side_forces_to_wheel_torques(
-          sc.vehicle, model::inputs_to_side_forces(sc.vehicle, out1.u[0], out1.u[1]));
+          vehicle, model::inputs_to_side_forces(vehicle, out1.u[0], out1.u[1]));
       s.truth = x;
       s.p_tilde = pt;
       s.torque_applied = s.torque_command;
@@ -177,10 +188,10 @@ RunResult run_firmware(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
   RunResult result;
   RunBookkeeping book(sc, result);
   trajectory::AnyTrajectory<double> traj;
-  traj.init(sc.trajectory);
+  if (!init_trajectory(traj, sc, result)) return result;
 
-  const canopen::RobotBusLayout layout = firmware_layout(sc);
-  const app::ControlNodeConfig config = control_node_config(sc, layout);
+  const canopen::RobotBusLayout layout = app::bus_layout(sc.robot);
+  const app::ControlNodeConfig config = app::control_node_config(sc.robot);
   hal::LockstepClock clock;
   InMemoryBus bus(clock);
   InMemoryEndpoint& fw_ep = bus.attach(1024);
@@ -197,8 +208,8 @@ RunResult run_firmware(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
   });
 
   app::BusFrameSink fw_sink(fw_ep);
-  app::ControlNode node(config, sc.vehicle, traj, ctrl, fw_sink);
-  FirmwareRunMerge merge(book, obs, firmware_log_every(sc));
+  app::ControlNode node(config, sc.robot.vehicle, traj, ctrl, fw_sink);
+  FirmwareRunMerge merge(book, obs, app::log_every_cycles(sc.robot));
   node.set_observer(&merge);
   robot.set_observer(&merge);
   const app::LockstepOutcome outcome = app::run_lockstep(node, fw_ep, clock, 0);
@@ -222,12 +233,6 @@ RunResult run_firmware(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
 }
 
 }  // namespace
-
-const char* to_string(Mode m) { return m == Mode::kPaper ? "paper" : "firmware"; }
-
-int Timing::substeps_per_period() const {
-  return static_cast<int>(std::llround(1.0 / (rate_hz * substep_s)));
-}
 
 RunResult run_scenario(const Scenario& sc, Mode mode, control::TrackingController<double>& controller,
                        RunObserver* observer) {

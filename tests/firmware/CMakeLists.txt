@@ -1,4 +1,4 @@
-foreach(_dir config math model trajectory control canopen app)
+foreach(_dir config math model trajectory control canopen app boards)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_dir}/CMakeLists.txt)
     add_subdirectory(${_dir})
   endif()

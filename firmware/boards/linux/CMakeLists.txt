@@ -1,6 +1,20 @@
-# skid-fw: the control node on Linux/SocketCAN. It reads scenario files with the host's parser, so it is
-# built only with the host side.
+# The Linux board: skid-fw (the control node on SocketCAN) and what it links beside the core and the Linux
+# HAL: the robot file loader (yaml-cpp) and the control CSV log. The simulator (sim_host) reuses both libraries
+# (its scenarios embed the robot file's keys, its in-process runs write the same control log). skid-fw still
+# reads a scenario here (skid_scenario).
 if(SKID_BUILD_HOST)
+  add_library(skid_config_file STATIC
+    config_file/param_text.cpp
+    config_file/yaml_params.cpp
+    config_file/robot_file.cpp)
+  target_include_directories(skid_config_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(skid_config_file PUBLIC skid_core yaml-cpp PRIVATE skid_warnings)
+
+  add_library(skid_csv_log STATIC csv/csv_file.cpp csv/control_log.cpp)
+  target_include_directories(skid_csv_log PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(skid_csv_log PUBLIC skid_core PRIVATE skid_warnings)
+
   add_executable(skid-fw skid_fw_main.cpp)
-  target_link_libraries(skid-fw PRIVATE skid_apps_common skid_emu skid_hal_linux skid_hal_lockstep skid_warnings)
+  target_link_libraries(skid-fw PRIVATE skid_scenario skid_config_file skid_csv_log skid_hal_linux skid_hal_lockstep
+                        skid_warnings)
 endif()

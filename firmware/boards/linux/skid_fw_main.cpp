@@ -1,12 +1,15 @@
 // skid-fw: the firmware's control node on Linux + SocketCAN. On the robot it drives the CiA 402 drives
 // on can0 in real time; on a PC it runs against skid-plant over vcan in lock-step (docs/hil.md).
 //
-//   skid-fw SCENARIO_FILE [--iface vcan0] [--controller iol|dfl|backstepping] [--mode lockstep|realtime]
+//   skid-fw SCENARIO_FILE [--iface NAME] [--controller iol|dfl|backstepping] [--mode lockstep|realtime]
 //           [--out DIR] [--rt-priority N] [--cpu N] [--node-ids 1,2,3,4,16] [--watchdog-s 5]
-//           [--max-missing N]  (cycles in a row without complete feedback before the run fails; default 3)
+//           [--max-missing N] [--heartbeat-timeout-ms MS]
+// The scenario's robot part (app::RobotConfig) configures the node. --iface, --controller, --node-ids,
+// --max-missing and --heartbeat-timeout-ms override its can.interface, controllers.active, can.*_node_id(s),
+// supervisor.max_missing_cycles and supervisor.heartbeat_timeout_ms.
 //
-// Start-up (this file) may allocate: the scenario is read with the host's parser, the controller built,
-// the CSV file opened. The loop itself is app::run_lockstep (lock-step) or the real-time loop below.
+// Start-up (this file) may allocate: the scenario is read, the controllers built, the CSV file opened. The
+// loop itself is app::run_lockstep (lock-step) or the real-time loop below.
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -21,15 +24,18 @@
 #include <vector>
 
 #include "app/control_node.hpp"
+#include "app/controller_set.hpp"
 #include "app/lockstep_loop.hpp"
-#include "apps/firmware_csv.hpp"
+#include "app/robot_config.hpp"
+#include "config_file/param_text.hpp"
+#include "config_file/robot_file.hpp"
+#include "csv/control_log.hpp"
+#include "csv/csv_file.hpp"
 #include "hal/linux/posix_clock.hpp"
 #include "hal/linux/realtime.hpp"
 #include "hal/linux/socketcan_bus.hpp"
 #include "hal/lockstep/lockstep_clock.hpp"
 #include "scenario/scenario_parser.hpp"
-#include "sim/controller_factory.hpp"
-#include "sim/firmware_setup.hpp"
 
 namespace {
 
@@ -82,7 +88,7 @@ void print_stats(const char* what, const std::vector<std::int64_t>& v) {
 }
 
 int run(int argc, char** argv) {
-  std::string file, iface = "vcan0", controller = "iol", mode = "lockstep", out, node_ids;
+  std::string file, iface, controller, mode = "lockstep", out, node_ids;
   int rt_priority = 0, cpu = -1, max_missing = 0, heartbeat_timeout_ms = 0;
   double watchdog_s = 5.0;
   for (int i = 1; i < argc; ++i) {
@@ -119,48 +125,65 @@ int run(int argc, char** argv) {
     else return usage_error("more than one scenario file given");
   }
   if (file.empty()) return usage_error("missing SCENARIO_FILE");
-  control::ControllerKind kind;
-  if (controller == "iol") kind = control::ControllerKind::kIol;
-  else if (controller == "dfl") kind = control::ControllerKind::kDfl;
-  else if (controller == "backstepping") kind = control::ControllerKind::kBackstepping;
-  else return usage_error("--controller must be iol, dfl or backstepping (got '" + controller + "')");
   if (mode != "lockstep" && mode != "realtime") return usage_error("--mode must be lockstep or realtime");
   if (!(watchdog_s > 0)) return usage_error("--watchdog-s must be > 0");
-  std::uint8_t ids[5] = {1, 2, 3, 4, 16};
-  if (!node_ids.empty() && !sim::parse_node_ids(node_ids, ids))
-    return usage_error("--node-ids must be five node IDs 1..127: drives 1..4, localization (got '" + node_ids + "')");
 
-  sim::Scenario sc;
+  app::RobotConfig robot;
   try {
-    sc = sim::load_scenario(file);
+    robot = sim::load_scenario(file).robot;  // the scenario's robot part
   } catch (const sim::ScenarioError& e) {
     std::fprintf(stderr, "skid-fw: %s\n", e.what());
     return 2;
   }
-  canopen::RobotBusLayout layout = sim::firmware_layout(sc, ids, ids[4]);
-  if (heartbeat_timeout_ms > 0) layout.heartbeat_timeout_ms = static_cast<std::uint16_t>(heartbeat_timeout_ms);
-  app::ControlNodeConfig config = sim::control_node_config(sc, layout);
-  if (max_missing > 0) config.max_missing_cycles = static_cast<std::uint32_t>(max_missing);
-  if (const config::ConfigError e = config.check(); !e.ok()) {
-    std::fprintf(stderr, "skid-fw: invalid configuration: %s must be %s\n", e.field, e.allowed);
+  // Command-line overrides of the file's keys; the result is checked whole again.
+  if (!controller.empty() && !control::parse_controller_kind(controller.c_str(), robot.controllers.active))
+    return usage_error("--controller must be iol, dfl or backstepping (got '" + controller + "')");
+  const config::ParamRef interface = config::find_param(robot, "can.interface");
+  if (!iface.empty() && !interface.param->set_text(interface.owner, iface.data(), iface.size()))
+    return usage_error("--iface: an interface name has at most " + std::to_string(app::kInterfaceNameCapacity - 1) +
+                       " characters (got '" + iface + "')");
+  if (!node_ids.empty() && !config_file::parse_node_ids(node_ids, robot.can))
+    return usage_error("--node-ids must be five node IDs 1..127: drives 1..4, localization (got '" + node_ids + "')");
+  if (heartbeat_timeout_ms > 0) robot.supervisor.heartbeat_timeout_ms = static_cast<std::uint16_t>(heartbeat_timeout_ms);
+  if (max_missing > 0) robot.supervisor.max_missing_cycles = static_cast<std::uint32_t>(max_missing);
+  if (const config::ConfigError e = robot.check(); !e.ok()) {
+    std::fprintf(stderr, "skid-fw: %s with the command-line options: %s must be %s\n", file.c_str(),
+                 config_file::error_path(e).c_str(), e.allowed);
     return 2;
   }
-  auto ctrl = sim::make_controller(sc, kind);
+  const control::ControllerKind kind = robot.controllers.active;
+  iface = robot.can.interface;
+  const canopen::RobotBusLayout layout = app::bus_layout(robot);
+  const app::ControlNodeConfig config = app::control_node_config(robot);
+  if (const config::ConfigError e = config.check(); !e.ok()) {
+    std::fprintf(stderr, "skid-fw: invalid control node configuration: %s must be %s\n",
+                 config_file::error_path(e).c_str(), e.allowed);
+    return 2;
+  }
+  app::ControllerSet controllers(robot.controller_model(), robot.controllers);
+  control::TrackingController<double>* ctrl = &controllers.get(kind);
   trajectory::AnyTrajectory<double> traj;
-  traj.init(sc.trajectory);
+  if (const config::ConfigError e = traj.init(robot.trajectory); !e.ok()) {
+    std::fprintf(stderr, "skid-fw: %s: %s must be %s\n", file.c_str(),
+                 config_file::error_path(e.in_section("trajectory")).c_str(), e.allowed);
+    return 2;
+  }
 
-  sim::CsvFile csv;
+  csv::File csv;
   std::string csv_path;
   if (!out.empty()) {
-    ::mkdir(out.c_str(), 0755);
-    csv_path = out + "/" + sc.name + "_" + control::to_string(kind) + "_firmware.control.csv";
+    if (::mkdir(out.c_str(), 0755) != 0 && errno != EEXIST) {
+      std::fprintf(stderr, "skid-fw: cannot create %s: %s\n", out.c_str(), std::strerror(errno));
+      return 1;
+    }
+    csv_path = out + "/" + robot.name + "_" + control::to_string(kind) + "_firmware.control.csv";
     if (!csv.open(csv_path)) {
       std::fprintf(stderr, "skid-fw: %s: %s\n", csv_path.c_str(), std::strerror(errno));
       return 1;
     }
-    sim::write_control_header(csv);
+    csv::write_control_header(csv);
   }
-  sim::ControlCsvObserver logger(sc.vehicle, csv, sim::firmware_log_every(sc));
+  csv::ControlLog logger(robot.vehicle, csv, app::log_every_cycles(robot));
 
   const bool realtime = mode == "realtime";
   if (realtime) {
@@ -189,10 +212,10 @@ int run(int argc, char** argv) {
   }
   hal::SocketCanBus& bus = *opened.bus;
   TimedSink sink(bus, clock, layout.sync_cob_id, layout.target_cob_id);
-  app::ControlNode node(config, sc.vehicle, traj, *ctrl, sink);
+  app::ControlNode node(config, robot.vehicle, traj, *ctrl, sink);
   if (!out.empty()) node.set_observer(&logger);
 
-  std::printf("skid-fw: %s, %s, %s on %s, %.0f Hz, %llu cycles\n", sc.name.c_str(), control::to_string(kind),
+  std::printf("skid-fw: %s, %s, %s on %s, %.0f Hz, %llu cycles\n", robot.name, control::to_string(kind),
               mode.c_str(), iface.c_str(), 1e6 / config.period_us, static_cast<unsigned long long>(config.cycles));
   std::fflush(stdout);
 

@@ -44,7 +44,7 @@ TEST_GROUP(ControlNodeAllocation){};
 TEST(ControlNodeAllocation, RunningCyclesAllocateNothing) {
   static trajectory::AnyTrajectory<double> traj;
   trajectory::TrajectoryConfig<double> tc;
-  tc.kind = trajectory::TrajectoryKind::kPolynomial;
+  tc.type = trajectory::TrajectoryKind::kPolynomial;
   CHECK(traj.init(tc).ok());
   control::IolController<double> iol(control::ControllerModel<double>{}, control::IolGains<double>{});
   app::ControlNodeConfig cfg;

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "config/param_table.hpp"
+#include "model/vehicle_params.hpp"
 #include "support/config_path.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -262,4 +263,19 @@ TEST(ParamTable, ErrorPathsJoinSectionsIndexAndMember) {
   LONGS_EQUAL(9, long_key.write_path(small, sizeof small));
   STRCMP_EQUAL("abcde", small);  // truncated, still terminated
   CHECK_TRUE(ConfigError{}.in_section("x").ok());
+}
+
+TEST(ParamTable, TheCoreStructsCheckTheirTablesInFloatToo) {
+  skid::model::VehicleParams<float> v;
+  CHECK_TRUE(v.check().ok());
+  v.mass_kg = 0.0f;
+  STRCMP_EQUAL("mass_kg", v.check().field);
+  STRCMP_EQUAL("> 0", v.check().allowed);
+  v = {};
+  v.d0_m = v.a_m;  // the cross-field rule 0 < d0 < a
+  STRCMP_EQUAL("d0_m", v.check().field);
+  STRCMP_EQUAL("< a_m (0 < d0_m < a_m, section 2.2)", v.check().allowed);
+  skid::model::FrictionCoefficients<float> f;
+  f.beta = 0.0f;
+  STRCMP_EQUAL("beta", f.check().field);
 }

@@ -53,7 +53,7 @@ template <class S>
 void check_all_controllers() {
   static skid::trajectory::AnyTrajectory<S> traj;  // 26 kB: not on the test's stack
   skid::trajectory::TrajectoryConfig<S> cfg;
-  cfg.kind = skid::trajectory::TrajectoryKind::kPolynomial;
+  cfg.type = skid::trajectory::TrajectoryKind::kPolynomial;
   CHECK(traj.init(cfg).ok());
   const skid::control::ControllerModel<S> model{};
   skid::control::IolController<S> iol(model, skid::control::IolGains<S>{});

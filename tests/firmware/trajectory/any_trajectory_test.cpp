@@ -35,7 +35,7 @@ TEST_GROUP(AnyTrajectory){};
 
 TEST(AnyTrajectory, BuildsEachKindLikeTheConcreteType) {
   TrajectoryConfig<double> cfg;
-  cfg.circle.wr_radps = 2;
+  cfg.circle.rate_radps = 2;
   cfg.circle.heading = CircleHeading::kTangent;
   cfg.polynomial.heading_horizon_s = 30;
   cfg.sine.amplitude_m = 2;
@@ -43,26 +43,26 @@ TEST(AnyTrajectory, BuildsEachKindLikeTheConcreteType) {
   AnyTrajectory<double> any;
   CHECK_TRUE(any.kind() == TrajectoryKind::kCircle);
 
-  cfg.kind = TrajectoryKind::kCircle;
+  cfg.type = TrajectoryKind::kCircle;
   CHECK_TRUE(cfg.check().ok());
   CHECK_TRUE(any.init(cfg).ok());
   skid::trajectory::CircleTrajectory<double> circle;
   CHECK_TRUE(circle.init(cfg.circle).ok());
   check_same(circle.sample(1.3), guarded_sample(any.get(), 1.3));
 
-  cfg.kind = TrajectoryKind::kPolynomial;
+  cfg.type = TrajectoryKind::kPolynomial;
   CHECK_TRUE(any.init(cfg).ok());
   skid::trajectory::PolynomialTrajectory<double> poly;
   CHECK_TRUE(poly.init(cfg.polynomial).ok());
   check_same(poly.sample(4.2), guarded_sample(any.get(), 4.2));
 
-  cfg.kind = TrajectoryKind::kSine;
+  cfg.type = TrajectoryKind::kSine;
   CHECK_TRUE(any.init(cfg).ok());
   skid::trajectory::SineTrajectory<double> sine;
   CHECK_TRUE(sine.init(cfg.sine).ok());
   check_same(sine.sample(2.2), guarded_sample(any.get(), 2.2));
 
-  cfg.kind = TrajectoryKind::kSpline;
+  cfg.type = TrajectoryKind::kSpline;
   CHECK_TRUE(any.init(cfg).ok());
   CHECK_TRUE(any.kind() == TrajectoryKind::kSpline);
   skid::trajectory::SplineTrajectory<double> spline;
@@ -73,18 +73,18 @@ TEST(AnyTrajectory, BuildsEachKindLikeTheConcreteType) {
 
 TEST(AnyTrajectory, FailedInitKeepsThePreviousTrajectory) {
   TrajectoryConfig<double> cfg;
-  cfg.kind = TrajectoryKind::kSine;
+  cfg.type = TrajectoryKind::kSine;
   AnyTrajectory<double> any;
   CHECK_TRUE(any.init(cfg).ok());
-  cfg.kind = TrajectoryKind::kSpline;  // no waypoints
+  cfg.type = TrajectoryKind::kSpline;  // no waypoints
   STRCMP_EQUAL("waypoints", cfg.check().field);
   STRCMP_EQUAL("waypoints", any.init(cfg).field);
   CHECK_TRUE(any.kind() == TrajectoryKind::kSine);
   DOUBLES_EQUAL(0.5 * 3.0, any.sample(3.0).p(0), 1e-15);
-  cfg.kind = TrajectoryKind::kCircle;
-  cfg.circle.rc_m = -1;
-  STRCMP_EQUAL("rc_m", any.init(cfg).field);
-  STRCMP_EQUAL("circle", skid::trajectory::to_string(cfg.kind));
+  cfg.type = TrajectoryKind::kCircle;
+  cfg.circle.radius_m = -1;
+  STRCMP_EQUAL("radius_m", any.init(cfg).field);
+  STRCMP_EQUAL("circle", skid::trajectory::to_string(cfg.type));
 }
 
 // Float against double. Tolerances: float's relative precision is 6e-8; arguments of cos/sin up to ~20 rad
@@ -93,12 +93,12 @@ TEST(AnyTrajectory, FailedInitKeepsThePreviousTrajectory) {
 TEST(AnyTrajectory, FloatInstantiationMatchesDouble) {
   TrajectoryConfig<double> cfg;
   cfg.circle.heading = CircleHeading::kTangent;
-  cfg.circle.wr_radps = 3;
+  cfg.circle.rate_radps = 3;
   cfg.polynomial.heading_horizon_s = 20;
   fill_spline(cfg);
   for (const TrajectoryKind kind :
        {TrajectoryKind::kCircle, TrajectoryKind::kPolynomial, TrajectoryKind::kSine, TrajectoryKind::kSpline}) {
-    cfg.kind = kind;
+    cfg.type = kind;
     AnyTrajectory<double> d;
     AnyTrajectory<float> f;
     CHECK_TRUE(d.init(cfg).ok());

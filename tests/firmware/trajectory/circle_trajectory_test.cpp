@@ -18,10 +18,10 @@ constexpr double kPi = 3.14159265358979323846;
 CircleTrajectory<double> make(double wr, CircleHeading heading, double xc = 0, double yc = 0, double rc = 10) {
   CircleTrajectory<double> c;
   CircleConfig<double> cfg;
-  cfg.xc_m = xc;
-  cfg.yc_m = yc;
-  cfg.rc_m = rc;
-  cfg.wr_radps = wr;
+  cfg.center_m[0] = xc;
+  cfg.center_m[1] = yc;
+  cfg.radius_m = rc;
+  cfg.rate_radps = wr;
   cfg.heading = heading;
   CHECK_TRUE(c.init(cfg).ok());
   return c;
@@ -32,10 +32,10 @@ TEST_GROUP(CircleTrajectory){};
 
 TEST(CircleTrajectory, DefaultIsPaperCircleWr1) {
   const CircleConfig<double> cfg;
-  DOUBLES_EQUAL(0.0, cfg.xc_m, 0);
-  DOUBLES_EQUAL(0.0, cfg.yc_m, 0);
-  DOUBLES_EQUAL(10.0, cfg.rc_m, 0);
-  DOUBLES_EQUAL(1.0, cfg.wr_radps, 0);
+  DOUBLES_EQUAL(0.0, cfg.center_m[0], 0);
+  DOUBLES_EQUAL(0.0, cfg.center_m[1], 0);
+  DOUBLES_EQUAL(10.0, cfg.radius_m, 0);
+  DOUBLES_EQUAL(1.0, cfg.rate_radps, 0);
   CHECK_TRUE(cfg.heading == CircleHeading::kAsWritten);
 }
 
@@ -90,17 +90,17 @@ TEST(CircleTrajectory, AsWrittenIsQuarterTurnOffTheTangent) {
 
 TEST(CircleTrajectory, RejectsInvalidConfig) {
   CircleConfig<double> cfg;
-  cfg.rc_m = 0;
-  STRCMP_EQUAL("rc_m", cfg.check().field);
+  cfg.radius_m = 0;
+  STRCMP_EQUAL("radius_m", cfg.check().field);
   cfg = {};
-  cfg.xc_m = std::nan("");
-  STRCMP_EQUAL("xc_m", cfg.check().field);
+  cfg.center_m[0] = std::nan("");
+  STRCMP_EQUAL("center_m", cfg.check().field);
   cfg = {};
-  cfg.wr_radps = 0;
+  cfg.rate_radps = 0;
   CHECK_TRUE(cfg.check().ok());  // as written: a fixed pose, heading defined
   cfg.heading = CircleHeading::kTangent;
-  STRCMP_EQUAL("wr_radps", cfg.check().field);
+  STRCMP_EQUAL("rate_radps", cfg.check().field);
   CircleTrajectory<double> c;
   CHECK_FALSE(c.init(cfg).ok());
-  DOUBLES_EQUAL(1.0, c.config().wr_radps, 0);  // unchanged
+  DOUBLES_EQUAL(1.0, c.config().rate_radps, 0);  // unchanged
 }

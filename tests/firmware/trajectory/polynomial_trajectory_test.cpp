@@ -99,7 +99,7 @@ TEST(PolynomialTrajectory, RejectsInvalidConfig) {
   PolynomialConfig<double> cfg;
   cfg.x_coeffs = {0, 0, 1, 0, 0, 0, 0, 0};  // X = t^2, Y = 0: at rest at t = 0
   cfg.y_coeffs = {};
-  STRCMP_EQUAL("x_coeffs/y_coeffs", cfg.check().field);
+  STRCMP_EQUAL("x_coeffs", cfg.check().field);
   cfg = {};
   cfg.y_coeffs[7] = std::nan("");
   STRCMP_EQUAL("y_coeffs", cfg.check().field);

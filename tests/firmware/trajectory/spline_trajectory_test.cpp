@@ -3,6 +3,7 @@
 #include <string>
 
 #include "math/scalar_math.hpp"
+#include "support/config_path.hpp"
 #include "trajectory/spline_trajectory.hpp"
 #include "trajectory_test_support.hpp"
 
@@ -12,6 +13,7 @@ using skid::trajectory::SplineConfig;
 using skid::trajectory::SplineTrajectory;
 using skid::trajectory::test::check_derivatives;
 using skid::trajectory::test::guarded_sample;
+using skid::test::path_of;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -212,12 +214,12 @@ TEST(SplineTrajectory, RejectsBadWaypointsNamingTheField) {
   STRCMP_EQUAL("waypoints", s.init(cfg).field);  // one waypoint
   cfg.push_back(1.0, 1.0, 0.0);
   cfg.push_back(1.0, 2.0, 0.0);  // t not increasing
-  STRCMP_EQUAL("waypoints[2].t_s", s.init(cfg).field);
+  STRCMP_EQUAL("waypoints[2].t_s", path_of(s.init(cfg)).c_str());
   cfg.waypoints[2].t_s = 0.5;
-  STRCMP_EQUAL("waypoints[2].t_s", s.init(cfg).field);
+  STRCMP_EQUAL("waypoints[2].t_s", path_of(s.init(cfg)).c_str());
   cfg.waypoints[2].t_s = 2.0;
   cfg.waypoints[1].x_m = std::nan("");
-  STRCMP_EQUAL("waypoints[1].x_m", s.init(cfg).field);
+  STRCMP_EQUAL("waypoints[1].x_m", path_of(s.init(cfg)).c_str());
   cfg.waypoints[1].x_m = 1.0;
   cfg.end_velocity_given = true;
   cfg.end_velocity_mps << INFINITY, 0.0;
@@ -232,7 +234,7 @@ TEST(SplineTrajectory, RejectsBadWaypointsNamingTheField) {
   CHECK_FALSE(many.push_back(kMaxWaypoints, kMaxWaypoints, 0.0));
   const skid::config::ConfigError e = s.init(many);
   STRCMP_EQUAL("waypoints", e.field);
-  STRCMP_EQUAL("2 to 64 waypoints (kMaxWaypoints)", e.allowed);
+  STRCMP_EQUAL("a list of 2 to 64 entries [t_s, x_m, y_m], t_s >= 0", e.allowed);
   LONGS_EQUAL(0, s.waypoint_count());
 }
 
@@ -244,13 +246,13 @@ TEST(SplineTrajectory, RejectsZeroSpeedNamingTheSegment) {
   cfg.push_back(1.0, 0.0, 0.0);
   cfg.push_back(2.0, 1.0, 0.0);
   cfg.push_back(3.0, 2.0, 0.0);
-  STRCMP_EQUAL("waypoints[0]", s.init(cfg).field);
+  STRCMP_EQUAL("waypoints[0]", path_of(s.init(cfg)).c_str());
   DOUBLES_EQUAL(0.0, s.failure_time_s(), 1e-12);
   // Given zero end velocity: at rest at the last waypoint, in the segment from waypoint 2.
   cfg.waypoints[1].x_m = 0.5;
   cfg.end_velocity_given = true;
   cfg.end_velocity_mps << 0.0, 0.0;
-  STRCMP_EQUAL("waypoints[2]", s.init(cfg).field);
+  STRCMP_EQUAL("waypoints[2]", path_of(s.init(cfg)).c_str());
   DOUBLES_EQUAL(3.0, s.failure_time_s(), 1e-12);
   // Stop-and-go in the middle: x goes 0 -> 1 -> 1 (held) -> 2; the speed vanishes inside segment 1 or 2.
   SplineConfig<double> stop;
@@ -260,7 +262,7 @@ TEST(SplineTrajectory, RejectsZeroSpeedNamingTheSegment) {
   stop.push_back(3.0, 2.0, 0.0);
   const skid::config::ConfigError e = s.init(stop);
   CHECK_FALSE(e.ok());
-  CHECK_TRUE(std::string(e.field) == "waypoints[1]" || std::string(e.field) == "waypoints[2]");
+  CHECK_TRUE(path_of(e) == "waypoints[1]" || path_of(e) == "waypoints[2]");
   CHECK_TRUE(s.failure_time_s() >= 1.0 && s.failure_time_s() <= 3.0);
   // A rejected init leaves the trajectory empty.
   LONGS_EQUAL(0, s.waypoint_count());
@@ -278,5 +280,5 @@ TEST(SplineTrajectory, RejectsTooFastTurn) {
   cfg.end_velocity_mps << 0.0, -5.0;
   SplineTrajectory<double> s;
   const skid::config::ConfigError e = s.init(cfg);
-  STRCMP_EQUAL("waypoints[0]", e.field);
+  STRCMP_EQUAL("waypoints[0]", path_of(e).c_str());
 }

@@ -21,11 +21,11 @@ struct Capture final : sim::RunObserver {
 
 std::vector<sim::RunSample> run_firmware_mode(int delay) {
   sim::Scenario sc = sim::load_scenario(SKID_SOURCE_DIR "/scenarios/paper-poly.yaml");
-  sc.duration_s = 0.5;
-  sc.rms_t1_s = 0.5;
-  sc.log_period_s = 0.002;  // every cycle
-  sc.torque_limits = false;  // applied = commanded (no motor envelope)
-  sc.timing.actuation_delay_periods = delay;
+  sc.robot.duration_s = 0.5;
+  sc.metrics.rms_window_s[1] = 0.5;
+  sc.robot.output.log_period_s = 0.002;  // every cycle
+  sc.robot.motor.enabled = false;  // applied = commanded (no motor envelope)
+  sc.robot.timing.actuation_delay_periods = delay;
   auto ctrl = sim::make_controller(sc, control::ControllerKind::kBackstepping);
   Capture cap;
   const sim::RunResult r = sim::run_scenario(sc, sim::Mode::kFirmware, *ctrl, &cap);

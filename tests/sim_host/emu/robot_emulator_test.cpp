@@ -15,7 +15,7 @@
 #include "hal/lockstep/lockstep_clock.hpp"
 #include "plant/robot_plant.hpp"
 #include "scenario/scenario_parser.hpp"
-#include "sim/firmware_setup.hpp"
+#include "app/robot_config.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -31,7 +31,7 @@ struct VectorSink final : canopen::FrameSink {
 
 sim::Scenario scenario(int delay) {
   sim::Scenario sc = sim::load_scenario(SKID_SOURCE_DIR "/scenarios/paper-poly.yaml");
-  sc.timing.actuation_delay_periods = delay;
+  sc.robot.timing.actuation_delay_periods = delay;
   return sc;
 }
 
@@ -47,7 +47,7 @@ struct Harness {
   std::uint8_t counter = 0;
 
   explicit Harness(const sim::Scenario& s)
-      : sc(s), layout(sim::firmware_layout(s)), cfg(sim::control_node_config(s, layout).startup), robot(s, layout, 2000), seq(cfg) {}
+      : sc(s), layout(app::bus_layout(s.robot)), cfg(app::control_node_config(s.robot).startup), robot(s, layout, 2000), seq(cfg) {}
 
   void pump() {
     while (!to_emu.frames.empty() || !to_master.frames.empty()) {
@@ -132,7 +132,7 @@ TEST(RobotEmulator, EventDrivenTargetsActOverTheIntervalAfterTheirSync) {
   h.send(canopen::encode_torque_targets_raw(h.layout, p));
   DOUBLES_EQUAL(30.0, h.robot.drive(0).torque_target_nm(), 1e-12);
   DOUBLES_EQUAL(99.99, h.robot.drive(3).torque_target_nm(), 1e-12);
-  sim::RobotPlant ref(h.robot.robot().plant(), sim::RobotPlantConfig{1e-4, true, h.sc.motor}, h.sc.initial_state);
+  sim::RobotPlant ref(h.robot.robot().plant(), sim::RobotPlantConfig{1e-4, h.sc.robot.motor}, h.sc.initial_state);
   ref.set_torque_targets({{30.0, 15.0, -15.0, 99.99}});
   ref.advance(20, [](double, const sim::State&) { return true; });
   h.sync();
@@ -147,7 +147,7 @@ TEST(RobotEmulator, SynchronousTargetsActOneIntervalLater) {
   const std::int16_t p[4] = {1000, 1000, 1000, 1000};
   h.send(canopen::encode_torque_targets_raw(h.layout, p));
   DOUBLES_EQUAL(0.0, h.robot.drive(0).torque_target_nm(), 1e-12);  // held until the next SYNC
-  sim::RobotPlant ref(h.robot.robot().plant(), sim::RobotPlantConfig{1e-4, true, h.sc.motor}, h.sc.initial_state);
+  sim::RobotPlant ref(h.robot.robot().plant(), sim::RobotPlantConfig{1e-4, h.sc.robot.motor}, h.sc.initial_state);
   ref.advance(20, [](double, const sim::State&) { return true; });  // [t0, t1]: zero torque
   h.sync();
   CHECK(h.robot.robot().state() == ref.state());
@@ -200,7 +200,7 @@ TEST(RobotEmulator, NmtStopTurnsTheTorqueOff) {
 
 TEST(RobotEmulator, DivergenceFaultsTheDrivesWithAnEmcy) {
   sim::Scenario sc = scenario(0);
-  sc.bounds.max_position_error_m = 0.05;  // the initial error is 0.18 m
+  sc.divergence.max_position_error_m = 0.05;  // the initial error is 0.18 m
   Harness h(sc);
   h.seq.start(h.now, h.to_emu);
   h.pump();

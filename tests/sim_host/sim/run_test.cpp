@@ -39,8 +39,8 @@ TEST_GROUP(Run){};
 
 TEST(Run, TwoRunsWriteIdenticalBytes) {
   sim::Scenario sc = builtin("paper-poly");
-  sc.duration_s = 3.0;
-  sc.rms_t1_s = 3.0;
+  sc.robot.duration_s = 3.0;
+  sc.metrics.rms_window_s[1] = 3.0;
   for (sim::Mode mode : {sim::Mode::kPaper, sim::Mode::kFirmware})
     for (auto kind : {control::ControllerKind::kIol, control::ControllerKind::kDfl, control::ControllerKind::kBackstepping}) {
       const std::string a = temp_dir("a"), b = temp_dir("b");
@@ -55,7 +55,7 @@ TEST(Run, TwoRunsWriteIdenticalBytes) {
 
 TEST(Run, DivergenceStopsWithTimeAndReason) {
   sim::Scenario sc = builtin("paper-poly");
-  sc.bounds.max_position_error_m = 0.05;  // the initial error is 0.18 m (z is d0 ahead of G)
+  sc.divergence.max_position_error_m = 0.05;  // the initial error is 0.18 m (z is d0 ahead of G)
   auto ctrl = sim::make_controller(sc, control::ControllerKind::kIol);
   const sim::RunResult r = sim::run_scenario(sc, sim::Mode::kPaper, *ctrl, nullptr);
   CHECK_FALSE(r.completed);
@@ -74,8 +74,8 @@ TEST(Run, NonFiniteStateIsReported) {
 
 TEST(Run, FirmwareModeAtHighRateWithoutLimitsApproachesPaperMode) {
   sim::Scenario sc = builtin("paper-poly");
-  sc.timing.rate_hz = 10000;  // one substep per period
-  sc.torque_limits = false;
+  sc.robot.timing.rate_hz = 10000;  // one substep per period
+  sc.robot.motor.enabled = false;
   for (auto kind : {control::ControllerKind::kIol, control::ControllerKind::kDfl, control::ControllerKind::kBackstepping}) {
     auto c1 = sim::make_controller(sc, kind);
     auto c2 = sim::make_controller(sc, kind);

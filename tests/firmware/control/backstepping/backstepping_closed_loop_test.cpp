@@ -141,7 +141,7 @@ TEST(BacksteppingClosedLoop, ExactEstimatesAndZeroInitialErrorStayOnTheReference
 // only do slowly for fr_hat.
 TEST(BacksteppingClosedLoop, EstimatesConvergeToTheTrueCoefficients) {
   BacksteppingGains<double> g;
-  g.gamma_fr = 0.05;
+  g.k5 = 0.05;
   const BacksteppingController<double> ctl(model_with(0.04, 0.6), g);
   const TrueFriction f;
   const RunResult r = simulate(ctl, f, perturbed_start(g, 0.04, 0.6, true), 60.0);

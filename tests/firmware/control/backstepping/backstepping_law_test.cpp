@@ -232,7 +232,7 @@ TEST(BacksteppingProjection, ProjectClampsAndRateIsZeroedOutwardOnly) {
 
 TEST(BacksteppingProjection, StepKeepsTheEstimatesInTheBox) {
   BacksteppingGains<double> g;
-  g.gamma_mu = 400.0;  // large, so that one Euler step would overshoot mu_max
+  g.k7 = 400.0;  // large, so that one Euler step would overshoot mu_max
   BacksteppingController<double> ctl(ControllerModel<double>{}, g);
   ctl.set_state(xc_of(0.1, 2.9));
   ctl.step(hand_reference(), hand_state(), 0.01);
@@ -245,13 +245,13 @@ TEST_GROUP(BacksteppingGainsCheck){};
 TEST(BacksteppingGainsCheck, DefaultsArePaperValuesAndValid) {
   const BacksteppingGains<double> g;
   CHECK(g.check().ok());
-  DOUBLES_EQUAL(3.0, g.kx, 0.0);
-  DOUBLES_EQUAL(15.8, g.ky, 0.0);
-  DOUBLES_EQUAL(7.95, g.kth, 0.0);
-  DOUBLES_EQUAL(1.0, g.kv, 0.0);
-  DOUBLES_EQUAL(0.0005, g.gamma_fr, 0.0);
-  DOUBLES_EQUAL(5.0, g.kw, 0.0);
-  DOUBLES_EQUAL(4.05, g.gamma_mu, 0.0);
+  DOUBLES_EQUAL(3.0, g.k1, 0.0);
+  DOUBLES_EQUAL(15.8, g.k2, 0.0);
+  DOUBLES_EQUAL(7.95, g.k3, 0.0);
+  DOUBLES_EQUAL(1.0, g.k4, 0.0);
+  DOUBLES_EQUAL(0.0005, g.k5, 0.0);
+  DOUBLES_EQUAL(5.0, g.k6, 0.0);
+  DOUBLES_EQUAL(4.05, g.k7, 0.0);
   CHECK(BacksteppingGains<float>{}.check().ok());
 }
 
@@ -264,10 +264,10 @@ TEST(BacksteppingGainsCheck, RejectionsNameTheField) {
     const char* name;
   };
   const Case cases[] = {
-      {&BacksteppingGains<double>::kx, 0.0, "kx"},          {&BacksteppingGains<double>::kx, nan, "kx"},
-      {&BacksteppingGains<double>::ky, -1.0, "ky"},         {&BacksteppingGains<double>::kth, 0.0, "kth"},
-      {&BacksteppingGains<double>::kv, inf, "kv"},          {&BacksteppingGains<double>::gamma_fr, -1e-6, "gamma_fr"},
-      {&BacksteppingGains<double>::kw, 0.0, "kw"},          {&BacksteppingGains<double>::gamma_mu, nan, "gamma_mu"},
+      {&BacksteppingGains<double>::k1, 0.0, "k1"},          {&BacksteppingGains<double>::k1, nan, "k1"},
+      {&BacksteppingGains<double>::k2, -1.0, "k2"},         {&BacksteppingGains<double>::k3, 0.0, "k3"},
+      {&BacksteppingGains<double>::k4, inf, "k4"},          {&BacksteppingGains<double>::k5, -1e-6, "k5"},
+      {&BacksteppingGains<double>::k6, 0.0, "k6"},          {&BacksteppingGains<double>::k7, nan, "k7"},
       {&BacksteppingGains<double>::fr_min, -0.1, "fr_min"}, {&BacksteppingGains<double>::fr_max, 0.001, "fr_max"},
       {&BacksteppingGains<double>::mu_min, 0.0, "mu_min"},  {&BacksteppingGains<double>::mu_max, 0.05, "mu_max"},
   };
@@ -279,7 +279,7 @@ TEST(BacksteppingGainsCheck, RejectionsNameTheField) {
     CHECK(e.allowed != nullptr);
   }
   BacksteppingGains<double> g0;
-  g0.gamma_fr = 0.0;  // zero adaptation gain freezes the estimate: allowed
-  g0.gamma_mu = 0.0;
+  g0.k5 = 0.0;  // zero adaptation gain freezes the estimate: allowed
+  g0.k7 = 0.0;
   CHECK(g0.check().ok());
 }

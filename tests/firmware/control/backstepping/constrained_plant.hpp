@@ -115,15 +115,15 @@ inline Lyap lyapunov(const skid::control::BacksteppingGains<double>& g, const El
   l.ey = -std::sin(q.th) * dX + std::cos(q.th) * dY;
   l.eth = r.p[2] - q.th;
   const double v_r = std::hypot(r.dp[0], r.dp[1]);  // |z_r'|: the reference is a forward unicycle motion
-  l.v_c = v_r * std::cos(l.eth) + g.kx * l.ex;
-  l.w_c = r.dp[2] + v_r * (g.ky * l.ey + g.kth * std::sin(l.eth));
+  l.v_c = v_r * std::cos(l.eth) + g.k1 * l.ex;
+  l.w_c = r.dp[2] + v_r * (g.k2 * l.ey + g.k3 * std::sin(l.eth));
   l.ev = q.vx - l.v_c;
   l.ew = q.w - l.w_c;
-  l.V = 0.5 * (l.ex * l.ex + l.ey * l.ey) + (1.0 - std::cos(l.eth)) / g.ky + 0.5 * l.ev * l.ev + 0.5 * l.ew * l.ew;
-  if (g.gamma_fr > 0) l.V += (q.fr_hat - f.fr) * (q.fr_hat - f.fr) / (2.0 * g.gamma_fr);
-  if (g.gamma_mu > 0) l.V += (q.mu_hat - f.mu) * (q.mu_hat - f.mu) / (2.0 * g.gamma_mu);
+  l.V = 0.5 * (l.ex * l.ex + l.ey * l.ey) + (1.0 - std::cos(l.eth)) / g.k2 + 0.5 * l.ev * l.ev + 0.5 * l.ew * l.ew;
+  if (g.k5 > 0) l.V += (q.fr_hat - f.fr) * (q.fr_hat - f.fr) / (2.0 * g.k5);
+  if (g.k7 > 0) l.V += (q.mu_hat - f.mu) * (q.mu_hat - f.mu) / (2.0 * g.k7);
   const double se = std::sin(l.eth);
-  l.W = g.kx * l.ex * l.ex + g.kth / g.ky * v_r * se * se + g.kv * l.ev * l.ev + g.kw * l.ew * l.ew;
+  l.W = g.k1 * l.ex * l.ex + g.k3 / g.k2 * v_r * se * se + g.k4 * l.ev * l.ev + g.k6 * l.ew * l.ew;
   return l;
 }
 

@@ -1,14 +1,17 @@
 // DFL baseline: the law at hand-computed states, the velocity floor, check() and the controller state.
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "control/dfl_controller.hpp"
+#include "support/config_path.hpp"
 
 #include <CppUTest/TestHarness.h>
 
 namespace {
 
 using skid::config::ConfigError;
+using skid::test::path_of;
 using skid::control::ControllerModel;
 using skid::control::ControlOutput;
 using skid::control::ControlStatus;
@@ -243,16 +246,16 @@ TEST(DflGainsCheck, RejectionsNameTheField) {
   g.Kp = diagonal2(6.0, 6.0);
   g.Kv = diagonal2(3.0, 11.0);
   g.Ka = diagonal2(2.0, 6.0);
-  STRCMP_EQUAL("Kp(0,0)", g.check().field);
+  STRCMP_EQUAL("Kp[0]", path_of(g.check()).c_str());
   g.Kv = diagonal2(11.0, 3.0);
   g.Ka = diagonal2(6.0, 1.0);
   const ConfigError e = g.check();
-  STRCMP_EQUAL("Kp(1,1)", e.field);
+  STRCMP_EQUAL("Kp[1]", path_of(e).c_str());
   CHECK(e.allowed != nullptr);
 
   g = DflGains<double>{};
-  g.vx_min = 0.0;
-  STRCMP_EQUAL("vx_min", g.check().field);
-  g.vx_min = std::nan("");
-  STRCMP_EQUAL("vx_min", g.check().field);
+  g.vx_min_mps = 0.0;
+  STRCMP_EQUAL("vx_min_mps", g.check().field);
+  g.vx_min_mps = std::nan("");
+  STRCMP_EQUAL("vx_min_mps", g.check().field);
 }

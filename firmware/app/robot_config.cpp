@@ -1,0 +1,77 @@
+#include "app/robot_config.hpp"
+
+#include <cmath>
+
+namespace skid::app {
+
+std::uint32_t RobotTiming::period_us() const { return static_cast<std::uint32_t>(std::llround(1e6 / rate_hz)); }
+
+config::ConfigError RobotTiming::check() const {
+  if (const config::ConfigError e = config::check_params(*this); !e.ok()) return e;
+  const double period = 1e6 / rate_hz;
+  if (std::fabs(period - std::round(period)) > 1e-6) return config::rule_violation(params(), "rate_hz");
+  return {};
+}
+
+config::ConfigError CanConfig::check() const {
+  if (const config::ConfigError e = config::check_params(*this); !e.ok()) return e;
+  static constexpr std::uint32_t kCiaBitrates[] = {10000, 20000, 50000, 125000, 250000, 500000, 800000, 1000000};
+  bool standard = false;
+  for (const std::uint32_t b : kCiaBitrates) standard = standard || b == bitrate_bps;
+  if (!standard) return config::rule_violation(params(), "bitrate_bps");
+  for (std::size_t i = 0; i < drive_node_ids.size(); ++i) {
+    bool clash = drive_node_ids[i] == localization_node_id;
+    for (std::size_t j = 0; j < i; ++j) clash = clash || drive_node_ids[j] == drive_node_ids[i];
+    if (clash) return config::rule_violation(params(), "drive_node_ids", static_cast<int>(i));
+  }
+  return {};
+}
+
+config::ConfigError RobotConfig::check() const {
+  if (const config::ConfigError e = config::check_params(*this); !e.ok()) return e;
+  if (trajectory.type == trajectory::TrajectoryKind::kPolynomial &&
+      !(trajectory.polynomial.heading_horizon_s >= duration_s))
+    return config::rule_violation(trajectory::PolynomialConfig<double>::params(), "heading_horizon_s")
+        .in_section("trajectory");
+  if (!(supervisor.heartbeat_timeout_ms > can.heartbeat_producer_ms))
+    return config::rule_violation(SupervisorConfig::params(), "heartbeat_timeout_ms").in_section("supervisor");
+  if (!(std::floor(static_cast<double>(timing.period_us()) * supervisor.feedback_deadline_periods) >= 1.0))
+    return config::rule_violation(SupervisorConfig::params(), "feedback_deadline_periods").in_section("supervisor");
+  return {};
+}
+
+canopen::RobotBusLayout bus_layout(const RobotConfig& robot) {
+  canopen::RobotBusLayout l;
+  for (int w = 0; w < canopen::kWheelCount; ++w) l.drive_node[w] = robot.can.drive_node_ids[static_cast<std::size_t>(w)];
+  l.localization_node = robot.can.localization_node_id;
+  l.actuation_delay_periods = static_cast<std::uint8_t>(robot.timing.actuation_delay_periods);
+  l.heartbeat_producer_ms = robot.can.heartbeat_producer_ms;
+  l.heartbeat_timeout_ms = robot.supervisor.heartbeat_timeout_ms;
+  return l;
+}
+
+ControlNodeConfig control_node_config(const RobotConfig& robot) {
+  ControlNodeConfig c;
+  c.startup.layout = bus_layout(robot);
+  c.startup.boot_up_timeout_us = std::uint64_t{robot.supervisor.boot_up_timeout_ms} * 1000u;
+  c.startup.sdo_timeout_us = std::uint64_t{robot.supervisor.sdo_timeout_ms} * 1000u;
+  c.startup.enable_timeout_us = std::uint64_t{robot.supervisor.enable_timeout_ms} * 1000u;
+  const model::MotorEnvelope<double>& m = robot.motor;
+  c.startup.max_torque_permille =
+      m.enabled ? static_cast<std::uint16_t>(std::llround(1000.0 * m.peak_torque_nm / m.rated_torque_nm))
+                : std::uint16_t{32767};
+  c.period_us = robot.timing.period_us();
+  c.cycles = static_cast<std::uint64_t>(std::llround(robot.duration_s / (static_cast<double>(c.period_us) * 1e-6)));
+  c.feedback_deadline_us = static_cast<std::uint32_t>(
+      std::floor(static_cast<double>(c.period_us) * robot.supervisor.feedback_deadline_periods));
+  c.max_missing_cycles = robot.supervisor.max_missing_cycles;
+  return c;
+}
+
+std::uint64_t log_every_cycles(const RobotConfig& robot) {
+  const double period_s = static_cast<double>(robot.timing.period_us()) * 1e-6;
+  const long long n = std::llround(robot.output.log_period_s / period_s);
+  return static_cast<std::uint64_t>(n < 1 ? 1 : n);
+}
+
+}  // namespace skid::app

@@ -1,0 +1,186 @@
+// The robot's configuration: everything the firmware needs to run a mission on the robot, as one struct with
+// one parameter table per part (the robot file, docs/robot-config.md; a simulator scenario embeds the same keys
+// or includes a robot file, docs/scenario-format.md). No heap: names are fixed-size char arrays.
+//
+//   name, duration_s   the mission: output file names and the run's length
+//   vehicle            geometry and inertia (model/vehicle_params.hpp)
+//   estimates          the controllers' friction estimates
+//   motor              the drives' torque envelope and whether it applies (model/motor_envelope.hpp)
+//   controllers        which controller runs and the gains of all three (control/controllers_config.hpp)
+//   trajectory         the reference (trajectory/trajectory_config.hpp)
+//   timing             control rate, actuation delay
+//   can                interface, bit rate, node IDs, heartbeat producer time
+//   supervisor         limits of the supervision: missing feedback, deadlines, heartbeat and start-up timeouts
+//   output             the control log's row spacing
+// A block is added by a struct with params() and check() and one section entry in kRobotParams.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "app/control_node.hpp"
+#include "canopen/robot_bus_layout.hpp"
+#include "config/param_table.hpp"
+#include "control/controller_model.hpp"
+#include "control/controllers_config.hpp"
+#include "model/motor_envelope.hpp"
+#include "model/vehicle_params.hpp"
+#include "trajectory/trajectory_config.hpp"
+
+namespace skid::app {
+
+inline constexpr std::size_t kMissionNameCapacity = 48;    ///< 47 characters and the NUL
+inline constexpr std::size_t kInterfaceNameCapacity = 16;  ///< IFNAMSIZ of Linux, NUL included
+
+/// The bus layout's defaults: the one statement of the default node IDs.
+inline constexpr canopen::RobotBusLayout kDefaultBusLayout{};
+
+struct RobotTiming {
+  double rate_hz = 500.0;           ///< control rate 1/T [Hz]; T a whole number of microseconds
+  int actuation_delay_periods = 0;  ///< 0 or 1 (docs/timing.md)
+
+  /// T in microseconds (1e6 / rate_hz, rounded).
+  std::uint32_t period_us() const;
+
+  static constexpr const config::ParamTable& params();
+  config::ConfigError check() const;
+};
+
+struct CanConfig {
+  char interface[kInterfaceNameCapacity] = "vcan0";  ///< SocketCAN interface (skid-fw --iface overrides it)
+  std::uint32_t bitrate_bps = 1000000;               ///< the bus's bit rate (set with `ip link`; bus-load figures)
+  std::array<std::uint8_t, canopen::kWheelCount> drive_node_ids = {
+      kDefaultBusLayout.drive_node[0], kDefaultBusLayout.drive_node[1], kDefaultBusLayout.drive_node[2],
+      kDefaultBusLayout.drive_node[3]};                                      ///< wheels 1..4 (eq. 3 numbering)
+  std::uint8_t localization_node_id = kDefaultBusLayout.localization_node;  ///< the localization node
+  std::uint16_t heartbeat_producer_ms = kDefaultBusLayout.heartbeat_producer_ms;  ///< 0x1017 of every node
+
+  static constexpr const config::ParamTable& params();
+  /// The table's ranges; node IDs pairwise different; a CiA 301 bit rate.
+  config::ConfigError check() const;
+};
+
+struct SupervisorConfig {
+  std::uint32_t max_missing_cycles = 3;   ///< control cycles in a row without complete feedback before failing
+  double feedback_deadline_periods = 0.5;  ///< feedback completing later after the SYNC counts as late [T]
+  std::uint16_t heartbeat_timeout_ms = kDefaultBusLayout.heartbeat_timeout_ms;  ///< the master's consumer timeout
+  std::uint32_t boot_up_timeout_ms = 2000;  ///< start-up: every node's boot-up after the NMT reset
+  std::uint32_t sdo_timeout_ms = 100;       ///< start-up: each SDO answer
+  std::uint32_t enable_timeout_ms = 1000;   ///< start-up: the CiA 402 enable sequence of the drives
+
+  static constexpr const config::ParamTable& params();
+  config::ConfigError check() const { return config::check_params(*this); }
+};
+
+struct OutputConfig {
+  double log_period_s = 0.01;  ///< row spacing of the CSV logs [s]
+
+  static constexpr const config::ParamTable& params();
+  config::ConfigError check() const { return config::check_params(*this); }
+};
+
+struct RobotConfig {
+  char name[kMissionNameCapacity] = "robot";  ///< names the run in output file names
+  double duration_s = 20.0;                   ///< length of the run [s]
+  model::VehicleParams<double> vehicle{};
+  model::FrictionCoefficients<double> estimates{};  ///< mu_hat, fr_hat, beta_hat of every controller
+  model::MotorEnvelope<double> motor{};
+  control::ControllersConfig<double> controllers{};
+  trajectory::TrajectoryConfig<double> trajectory{};
+  RobotTiming timing{};
+  CanConfig can{};
+  SupervisorConfig supervisor{};
+  OutputConfig output{};
+
+  static constexpr const config::ParamTable& params();
+  /// Every block's check, then the rules between blocks: a polynomial's heading horizon covers the run, the
+  /// heartbeat timeout exceeds the producer time, the feedback deadline is at least 1 us.
+  config::ConfigError check() const;
+
+  control::ControllerModel<double> controller_model() const { return {vehicle, estimates}; }
+};
+
+// ---- what the control node makes of it -------------------------------------------------------------------
+
+/// The bus: node IDs, heartbeat times, actuation delay; COB-IDs and PDO schedule are the layout's defaults.
+canopen::RobotBusLayout bus_layout(const RobotConfig& robot);
+/// The control node: T, K = duration / T cycles, 0x6072 = peak / rated torque (per mille) when the motor limits
+/// are enabled, else 32767 (the INTEGER16 range of 0x6071: no limit but the wire's), the supervision limits.
+ControlNodeConfig control_node_config(const RobotConfig& robot);
+/// CSV rows every n-th cycle: log_period / T, at least 1.
+std::uint64_t log_every_cycles(const RobotConfig& robot);
+
+// ---- tables -----------------------------------------------------------------------------------------------
+
+inline constexpr config::Param kRobotTimingParams[] = {
+    config::number<&RobotTiming::rate_hz>("rate_hz", "Hz", "[1, 1e5]", "control rate 1/T (SYNC period T)")
+        .with_rule("such that 1e6 / rate_hz is a whole number of microseconds"),
+    config::integer<&RobotTiming::actuation_delay_periods>(
+        "actuation_delay_periods", "", "[0, 1]", "0: torques act within the period; 1: at the next SYNC"),
+};
+inline constexpr config::ParamTable kRobotTimingTable{kRobotTimingParams};
+constexpr const config::ParamTable& RobotTiming::params() { return kRobotTimingTable; }
+
+inline constexpr config::Param kCanParams[] = {
+    config::text<&CanConfig::interface>("interface", "SocketCAN interface (skid-fw --iface overrides it)", true),
+    config::integer<&CanConfig::bitrate_bps>("bitrate_bps", "bit/s", "[10000, 1000000]",
+                                             "bit rate of the bus (set on the interface; used for bus-load figures)")
+        .with_rule("a CiA 301 bit rate: 10, 20, 50, 125, 250, 500, 800 or 1000 kbit/s"),
+    config::list<&CanConfig::drive_node_ids>("drive_node_ids", "", "[1, 127]",
+                                             "node IDs of the drives of wheels 1..4 (skid-fw --node-ids overrides them)",
+                                             4, 4)
+        .with_rule("pairwise different and different from localization_node_id"),
+    config::integer<&CanConfig::localization_node_id>("localization_node_id", "", "[1, 127]",
+                                                      "node ID of the localization node"),
+    config::integer<&CanConfig::heartbeat_producer_ms>("heartbeat_producer_ms", "ms", "[1, 65535]",
+                                                       "heartbeat period of every node (0x1017)"),
+};
+inline constexpr config::ParamTable kCanTable{kCanParams};
+constexpr const config::ParamTable& CanConfig::params() { return kCanTable; }
+
+inline constexpr config::Param kSupervisorParams[] = {
+    config::integer<&SupervisorConfig::max_missing_cycles>(
+        "max_missing_cycles", "", "[1, 1000000]",
+        "control cycles in a row without complete feedback before the run fails (skid-fw --max-missing)"),
+    config::number<&SupervisorConfig::feedback_deadline_periods>(
+        "feedback_deadline_periods", "T", "(0, 1]", "feedback completing later than this after its SYNC is late")
+        .with_rule("such that the deadline is at least 1 us"),
+    config::integer<&SupervisorConfig::heartbeat_timeout_ms>(
+        "heartbeat_timeout_ms", "ms", "[1, 65535]",
+        "a node silent for longer fails the run (skid-fw --heartbeat-timeout-ms)")
+        .with_rule("> can.heartbeat_producer_ms"),
+    config::integer<&SupervisorConfig::boot_up_timeout_ms>("boot_up_timeout_ms", "ms", "[1, 600000]",
+                                                           "start-up: every node's boot-up after the NMT reset"),
+    config::integer<&SupervisorConfig::sdo_timeout_ms>("sdo_timeout_ms", "ms", "[1, 60000]",
+                                                       "start-up: each SDO answer"),
+    config::integer<&SupervisorConfig::enable_timeout_ms>("enable_timeout_ms", "ms", "[1, 600000]",
+                                                          "start-up: the CiA 402 enable sequence of the drives"),
+};
+inline constexpr config::ParamTable kSupervisorTable{kSupervisorParams};
+constexpr const config::ParamTable& SupervisorConfig::params() { return kSupervisorTable; }
+
+inline constexpr config::Param kOutputParams[] = {
+    config::number<&OutputConfig::log_period_s>("log_period_s", "s", "[1e-6, 10]",
+                                                "row spacing of the CSV logs (skid-fw's control log, the simulator's)"),
+};
+inline constexpr config::ParamTable kOutputTable{kOutputParams};
+constexpr const config::ParamTable& OutputConfig::params() { return kOutputTable; }
+
+inline constexpr config::Param kRobotParams[] = {
+    config::text<&RobotConfig::name>("name", "names the run in output file names", true).as_required(),
+    config::number<&RobotConfig::duration_s>("duration_s", "s", "(0, 3600]", "length of the run").as_required(),
+    config::section<&RobotConfig::vehicle>("vehicle", "geometry and inertia (section 2.1; defaults: the ATRV-2)"),
+    config::section<&RobotConfig::estimates>("estimates", "the controllers' friction estimates mu_hat, fr_hat, beta_hat"),
+    config::section<&RobotConfig::motor>("motor", "the drives' torque envelope (docs/motor-model.md)"),
+    config::section<&RobotConfig::controllers>("controllers", "the controller that runs and the gains of all three"),
+    config::section<&RobotConfig::trajectory>("trajectory", "the reference (docs/trajectories.md)").as_required(),
+    config::section<&RobotConfig::timing>("timing", "control rate and actuation delay (docs/timing.md)"),
+    config::section<&RobotConfig::can>("can", "the CAN bus and its nodes (docs/can-protocol.md)"),
+    config::section<&RobotConfig::supervisor>("supervisor", "limits of the firmware's supervision"),
+    config::section<&RobotConfig::output>("output", "logs"),
+};
+inline constexpr config::ParamTable kRobotTable{kRobotParams};
+constexpr const config::ParamTable& RobotConfig::params() { return kRobotTable; }
+
+}  // namespace skid::app

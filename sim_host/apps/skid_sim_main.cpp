@@ -2,6 +2,7 @@
 //
 //   skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware] [--out DIR] [--plot]
 //   skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]
+//   skid-sim robot-config SCENARIO_FILE [--out FILE]   the scenario's robot file (for skid-fw), to stdout without --out
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 
 #include "apps/paper_tables.hpp"
 #include "apps/run_outputs.hpp"
+#include "config_file/robot_file.hpp"
 #include "scenario/scenario_parser.hpp"
 
 #ifndef SKID_SOURCE_DIR
@@ -33,7 +35,8 @@ constexpr const char* kUsage =
     "usage:\n"
     "  skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware]\n"
     "                             [--out DIR] [--plot]\n"
-    "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n";
+    "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
+    "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n";
 
 int usage_error(const std::string& msg) {
   std::fprintf(stderr, "skid-sim: %s\n%s", msg.c_str(), kUsage);
@@ -222,6 +225,46 @@ int cmd_paper(int argc, char** argv) {
   return 0;
 }
 
+bool write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  return static_cast<bool>(out);
+}
+
+int cmd_robot_config(int argc, char** argv) {
+  std::string file, out;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out") out = option_value(argc, argv, i, "--out");
+    else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
+    else if (file.empty()) file = a;
+    else return usage_error("more than one scenario file given");
+  }
+  if (file.empty()) return usage_error("robot-config needs a SCENARIO_FILE");
+  skid::sim::Scenario sc;
+  try {
+    sc = skid::sim::load_scenario(file);
+  } catch (const skid::sim::ScenarioError& e) {
+    std::fprintf(stderr, "skid-sim: %s\n", e.what());
+    return 2;
+  }
+  const std::string text = skid::config_file::robot_config_yaml(
+      sc.robot, "Robot configuration of the scenario " + file + ", written by skid-sim robot-config.\n"
+                "skid-fw runs on it; its keys: docs/robot-config.md.");
+  if (out.empty()) {
+    std::fputs(text.c_str(), stdout);
+    return 0;
+  }
+  const std::size_t slash = out.rfind('/');
+  if (slash != std::string::npos && slash > 0 && !make_output_dir(out.substr(0, slash))) return 1;
+  if (!write_file(out, text)) {
+    std::fprintf(stderr, "skid-sim: cannot write %s: %s\n", out.c_str(), std::strerror(errno));
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -230,6 +273,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "run") return cmd_run(argc - 2, argv + 2);
     if (cmd == "paper") return cmd_paper(argc - 2, argv + 2);
+    if (cmd == "robot-config") return cmd_robot_config(argc - 2, argv + 2);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::printf("%s", kUsage);
       return 0;

@@ -1,7 +1,7 @@
 # The Linux board: skid-fw (the control node on SocketCAN) and what it links beside the core and the Linux
 # HAL: the robot file loader (yaml-cpp) and the control CSV log. The simulator (sim_host) reuses both libraries
-# (its scenarios embed the robot file's keys, its in-process runs write the same control log). skid-fw still
-# reads a scenario here (skid_scenario).
+# (its scenarios embed the robot file's keys, its in-process runs write the same control log); skid-fw links
+# nothing of sim_host (tests/firmware/boards/linux/skid_fw_symbols.sh checks its symbols).
 if(SKID_BUILD_HOST)
   add_library(skid_config_file STATIC
     config_file/param_text.cpp
@@ -15,6 +15,5 @@ if(SKID_BUILD_HOST)
   target_link_libraries(skid_csv_log PUBLIC skid_core PRIVATE skid_warnings)
 
   add_executable(skid-fw skid_fw_main.cpp)
-  target_link_libraries(skid-fw PRIVATE skid_scenario skid_config_file skid_csv_log skid_hal_linux skid_hal_lockstep
-                        skid_warnings)
+  target_link_libraries(skid-fw PRIVATE skid_config_file skid_csv_log skid_hal_linux skid_hal_lockstep skid_warnings)
 endif()

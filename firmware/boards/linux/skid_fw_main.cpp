@@ -1,14 +1,15 @@
 // skid-fw: the firmware's control node on Linux + SocketCAN. On the robot it drives the CiA 402 drives
 // on can0 in real time; on a PC it runs against skid-plant over vcan in lock-step (docs/hil.md).
 //
-//   skid-fw SCENARIO_FILE [--iface NAME] [--controller iol|dfl|backstepping] [--mode lockstep|realtime]
+//   skid-fw ROBOT_FILE [--iface NAME] [--controller iol|dfl|backstepping] [--mode lockstep|realtime]
 //           [--out DIR] [--rt-priority N] [--cpu N] [--node-ids 1,2,3,4,16] [--watchdog-s 5]
 //           [--max-missing N] [--heartbeat-timeout-ms MS]
-// The scenario's robot part (app::RobotConfig) configures the node. --iface, --controller, --node-ids,
-// --max-missing and --heartbeat-timeout-ms override its can.interface, controllers.active, can.*_node_id(s),
-// supervisor.max_missing_cycles and supervisor.heartbeat_timeout_ms.
+// ROBOT_FILE is the robot configuration (docs/robot-config.md; `skid-sim robot-config SCENARIO` writes the
+// one of a scenario). --iface, --controller, --node-ids, --max-missing and --heartbeat-timeout-ms override
+// its can.interface, controllers.active, can.*_node_id(s), supervisor.max_missing_cycles and
+// supervisor.heartbeat_timeout_ms.
 //
-// Start-up (this file) may allocate: the scenario is read, the controllers built, the CSV file opened. The
+// Start-up (this file) may allocate: the robot file is read, the controllers built, the CSV file opened. The
 // loop itself is app::run_lockstep (lock-step) or the real-time loop below.
 #include <sys/stat.h>
 
@@ -35,14 +36,13 @@
 #include "hal/linux/realtime.hpp"
 #include "hal/linux/socketcan_bus.hpp"
 #include "hal/lockstep/lockstep_clock.hpp"
-#include "scenario/scenario_parser.hpp"
 
 namespace {
 
 using namespace skid;
 
 constexpr const char* kUsage =
-    "usage: skid-fw SCENARIO_FILE [--iface NAME] [--controller iol|dfl|backstepping] [--mode lockstep|realtime]\n"
+    "usage: skid-fw ROBOT_FILE [--iface NAME] [--controller iol|dfl|backstepping] [--mode lockstep|realtime]\n"
     "               [--out DIR] [--rt-priority N] [--cpu N] [--node-ids D1,D2,D3,D4,LOC] [--watchdog-s S]\n"
     "               [--max-missing N] [--heartbeat-timeout-ms MS]\n";
 
@@ -122,17 +122,20 @@ int run(int argc, char** argv) {
       return 0;
     } else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
     else if (file.empty()) file = a;
-    else return usage_error("more than one scenario file given");
+    else return usage_error("more than one robot file given");
   }
-  if (file.empty()) return usage_error("missing SCENARIO_FILE");
+  if (file.empty()) return usage_error("missing ROBOT_FILE");
   if (mode != "lockstep" && mode != "realtime") return usage_error("--mode must be lockstep or realtime");
   if (!(watchdog_s > 0)) return usage_error("--watchdog-s must be > 0");
 
   app::RobotConfig robot;
   try {
-    robot = sim::load_scenario(file).robot;  // the scenario's robot part
-  } catch (const sim::ScenarioError& e) {
+    robot = config_file::load_robot_config(file);
+  } catch (const config_file::ConfigFileError& e) {
     std::fprintf(stderr, "skid-fw: %s\n", e.what());
+    if (std::strstr(e.what(), ": unknown key") != nullptr)
+      std::fprintf(stderr, "skid-fw: ROBOT_FILE is a robot file (docs/robot-config.md); `skid-sim robot-config "
+                           "SCENARIO --out FILE` writes the one of a simulator scenario\n");
     return 2;
   }
   // Command-line overrides of the file's keys; the result is checked whole again.

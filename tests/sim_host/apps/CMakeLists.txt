@@ -9,6 +9,7 @@ skid_add_vcan_test(hil_byte_identity IFACE vcan_hil_id TIMEOUT 600
   LABELS hil)
 # Real-time mode over vcan completes and prints its statistics (no timing thresholds).
 skid_add_vcan_test(hil_realtime_completes IFACE vcan_hil_rt TIMEOUT 300
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_realtime.sh $<TARGET_FILE:skid-fw> $<TARGET_FILE:skid-plant>
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_realtime.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw> $<TARGET_FILE:skid-plant>
           ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml iol 3 100
   LABELS hil)
+

@@ -2,7 +2,8 @@
 # The end-to-end determinism test of docs/hil.md: one scenario (paper-poly shortened to DURATION s so that
 # CI stays fast), for each controller of the comma-separated CONTROLLERS, run
 #   1. in-process: skid-sim run --mode firmware (ControlNode + RobotEmulator on the in-memory bus);
-#   2. over vcan: skid-fw + skid-plant in two processes (lock-step);
+#   2. over vcan: skid-fw on the scenario's robot file (skid-sim robot-config) + skid-plant on the scenario, in
+#      two processes (lock-step);
 #   3. over vcan again;
 # and every control and plant CSV must be byte-identical (cmp).
 #   hil_byte_identity.sh SKID_SIM SKID_FW SKID_PLANT SCENARIO_YAML CONTROLLERS DURATION
@@ -15,13 +16,15 @@ name=$(sed -n 's/^name: *//p' "$src")
 scenario="$work/$name.yaml"
 sed -e "s/^duration_s:.*/duration_s: $duration/" -e "s/rms_window_s: *\[[^]]*\]/rms_window_s: [0, $duration]/" "$src" > "$scenario"
 grep -q "^duration_s: $duration\$" "$scenario"
+robot="$work/$name.robot.yaml"
+"$sim" robot-config "$scenario" --out "$robot"
 
 for controller in ${controllers//,/ }; do
   "$sim" run "$scenario" --controller "$controller" --mode firmware --out "$work/inproc"
   # A generous watchdog: on a loaded CI machine user-mode Linux can stall for seconds; lock-step results
   # do not depend on it.
-  "$here/hil_pair.sh" "$fw" "$plant" "$scenario" "$controller" "$work/vcan1" --watchdog-s 30
-  "$here/hil_pair.sh" "$fw" "$plant" "$scenario" "$controller" "$work/vcan2" --watchdog-s 30
+  "$here/hil_pair.sh" "$fw" "$plant" "$scenario" "$robot" "$controller" "$work/vcan1" --watchdog-s 30
+  "$here/hil_pair.sh" "$fw" "$plant" "$scenario" "$robot" "$controller" "$work/vcan2" --watchdog-s 30
 
   stem="${name}_${controller}_firmware"
   rows=$(wc -l < "$work/inproc/$stem.control.csv")

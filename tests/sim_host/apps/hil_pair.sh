@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# One host-in-the-loop run over vcan: skid-plant in the background, skid-fw in the foreground, both on
-# $SKID_VCAN_IFACE (tools/with-vcan sets it). Fails if either process fails or times out.
-#   hil_pair.sh SKID_FW SKID_PLANT SCENARIO CONTROLLER OUT_DIR [skid-fw options...]
+# One host-in-the-loop run over vcan: skid-plant on the scenario in the background, skid-fw on the robot file
+# in the foreground, both on $SKID_VCAN_IFACE (tools/with-vcan sets it). Fails if either process fails or
+# times out.
+#   hil_pair.sh SKID_FW SKID_PLANT SCENARIO ROBOT_FILE CONTROLLER OUT_DIR [skid-fw options...]
 # $PLANT_OPTS (word-split) adds skid-plant options, e.g. PLANT_OPTS=--realtime.
 set -euo pipefail
-fw=$1 plant=$2 scenario=$3 controller=$4 out=$5
-shift 5
+fw=$1 plant=$2 scenario=$3 robot=$4 controller=$5 out=$6
+shift 6
 iface=${SKID_VCAN_IFACE:-vcan0}
 mkdir -p "$out"
 ready=$(mktemp -u "${TMPDIR:-/tmp}/hil_ready.XXXXXX")
@@ -25,7 +26,7 @@ if [[ ! -e $ready ]]; then
 fi
 rm -f "$ready"
 fw_rc=0
-"$fw" "$scenario" --iface "$iface" --controller "$controller" --out "$out" "$@" > "$out/fw.log" 2>&1 || fw_rc=$?
+"$fw" "$robot" --iface "$iface" --controller "$controller" --out "$out" "$@" > "$out/fw.log" 2>&1 || fw_rc=$?
 plant_rc=0
 wait "$plant_pid" || plant_rc=$?
 cat "$out/fw.log"

@@ -1,20 +1,22 @@
 #!/usr/bin/env bash
 # A real-time run over vcan (skid-fw --mode realtime against skid-plant) must complete and print its
 # timing statistics. No timing thresholds (the host is not a real-time system).
-#   hil_realtime.sh SKID_FW SKID_PLANT SCENARIO_YAML CONTROLLER DURATION RATE_HZ
+#   hil_realtime.sh SKID_SIM SKID_FW SKID_PLANT SCENARIO_YAML CONTROLLER DURATION RATE_HZ
 # Under user-mode Linux (no CAN in this kernel) every system call is intercepted, so the loop is far
 # slower than on a real kernel: the test runs at RATE_HZ (100) and tolerates missed cycles
 # (--max-missing 1000) and host stalls of up to 5 s (--heartbeat-timeout-ms 5000, the default is 250 ms);
 # it checks that the run completes and reports, not how well it meets deadlines.
 set -euo pipefail
-fw=$1 plant=$2 src=$3 controller=$4 duration=$5 rate=$6
+sim=$1 fw=$2 plant=$3 src=$4 controller=$5 duration=$6 rate=$7
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d "${TMPDIR:-/tmp}/hil_rt.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 name=$(sed -n 's/^name: *//p' "$src")
 scenario="$work/$name.yaml"
 sed -e "s/^duration_s:.*/duration_s: $duration/" -e "s/rate_hz: [0-9.e+]*/rate_hz: $rate/" -e "s/rms_window_s: *\[[^]]*\]/rms_window_s: [0, $duration]/" "$src" > "$scenario"
-PLANT_OPTS=--realtime "$here/hil_pair.sh" "$fw" "$plant" "$scenario" "$controller" "$work/rt" --mode realtime --max-missing 1000 --heartbeat-timeout-ms 5000 | tee "$work/out.txt"
+robot="$work/$name.robot.yaml"
+"$sim" robot-config "$scenario" --out "$robot"
+PLANT_OPTS=--realtime "$here/hil_pair.sh" "$fw" "$plant" "$scenario" "$robot" "$controller" "$work/rt" --mode realtime --max-missing 1000 --heartbeat-timeout-ms 5000 | tee "$work/out.txt"
 grep -q "skid-fw: finished" "$work/out.txt"
 grep -q "SYNC period jitter .*p99" "$work/out.txt"
 grep -q "cycle latency SYNC->targets .*p99" "$work/out.txt"

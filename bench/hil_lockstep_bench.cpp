@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   if (rate > 0) sc.robot.timing.rate_hz = rate;
   const canopen::RobotBusLayout layout = app::bus_layout(sc.robot);
   const app::ControlNodeConfig config = app::control_node_config(sc.robot);
-  const canopen::BusLoadReport budget = canopen::bus_load(layout, sc.robot.timing.rate_hz, 1e6);
+  const canopen::BusLoadReport budget = canopen::bus_load(layout, sc.robot.timing.rate_hz, static_cast<double>(sc.robot.can.bitrate_bps));
   std::printf("%s at %.0f Hz, %.1f s (%llu cycles), in-process lock-step (ControlNode + RobotEmulator, in-memory bus)\n",
               sc.robot.name, sc.robot.timing.rate_hz, sc.robot.duration_s, static_cast<unsigned long long>(config.cycles));
   std::printf("budget (canopen::bus_load): %.2f frames/cycle, %.0f bits/cycle, load %.2f %% (%.2f %% with heartbeats)\n",

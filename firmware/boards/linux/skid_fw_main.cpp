@@ -28,6 +28,7 @@
 #include "app/controller_set.hpp"
 #include "app/lockstep_loop.hpp"
 #include "app/robot_config.hpp"
+#include "canopen/robot_bus_layout.hpp"
 #include "config_file/param_text.hpp"
 #include "config_file/robot_file.hpp"
 #include "csv/control_log.hpp"
@@ -163,6 +164,10 @@ int run(int argc, char** argv) {
                  config_file::error_path(e).c_str(), e.allowed);
     return 2;
   }
+  const canopen::BusLoadReport load =
+      canopen::bus_load(layout, robot.timing.rate_hz, static_cast<double>(robot.can.bitrate_bps));
+  std::printf("skid-fw: %s: bus load %.1f %% of %.0f kbit/s at %.0f Hz (%.1f %% with the heartbeats)\n", file.c_str(),
+              100.0 * load.cyclic_load, load.bitrate_bps * 1e-3, load.rate_hz, 100.0 * load.total_load);
   app::ControllerSet controllers(robot.controller_model(), robot.controllers);
   control::TrackingController<double>* ctrl = &controllers.get(kind);
   trajectory::AnyTrajectory<double> traj;

@@ -3,6 +3,7 @@
 //   skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware] [--out DIR] [--plot]
 //   skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]
 //   skid-sim robot-config SCENARIO_FILE [--out FILE]   the scenario's robot file (for skid-fw), to stdout without --out
+//   skid-sim config-doc --check|--write MARKDOWN...    the docs' reference tables from the parameter tables
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -11,12 +12,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "apps/config_doc.hpp"
 #include "apps/paper_tables.hpp"
 #include "apps/run_outputs.hpp"
 #include "config_file/robot_file.hpp"
@@ -36,7 +39,8 @@ constexpr const char* kUsage =
     "  skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware]\n"
     "                             [--out DIR] [--plot]\n"
     "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
-    "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n";
+    "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n"
+    "  skid-sim config-doc --check|--write MARKDOWN...\n";
 
 int usage_error(const std::string& msg) {
   std::fprintf(stderr, "skid-sim: %s\n%s", msg.c_str(), kUsage);
@@ -225,6 +229,13 @@ int cmd_paper(int argc, char** argv) {
   return 0;
 }
 
+bool read_file(const std::string& path, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return !in.bad();
+}
+
 bool write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
@@ -265,6 +276,52 @@ int cmd_robot_config(int argc, char** argv) {
   return 0;
 }
 
+int cmd_config_doc(int argc, char** argv) {
+  bool check = false, write = false;
+  std::vector<std::string> files;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--check") check = true;
+    else if (a == "--write") write = true;
+    else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
+    else files.push_back(a);
+  }
+  if (check == write || files.empty()) return usage_error("config-doc needs --check or --write and MARKDOWN files");
+  std::string all;
+  for (const auto& f : files) all += " " + f;
+  int rc = 0;
+  for (const auto& f : files) {
+    std::string text;
+    if (!read_file(f, text)) {
+      std::fprintf(stderr, "skid-sim: cannot read %s\n", f.c_str());
+      return 2;
+    }
+    const skid::sim::ConfigDocResult r = skid::sim::regenerate_config_doc(text);
+    if (r.malformed || !r.unknown.empty()) {
+      std::fprintf(stderr, "skid-sim: %s: %s\n", f.c_str(),
+                   r.malformed ? "a BEGIN GENERATED marker without its END" : ("no generator for region '" + r.unknown.front() + "'").c_str());
+      return 2;
+    }
+    if (r.changed.empty()) continue;
+    if (write) {
+      if (!write_file(f, r.text)) {
+        std::fprintf(stderr, "skid-sim: cannot write %s: %s\n", f.c_str(), std::strerror(errno));
+        return 1;
+      }
+      std::printf("skid-sim: %s: regenerated", f.c_str());
+      for (const auto& n : r.changed) std::printf(" %s", n.c_str());
+      std::printf("\n");
+    } else {
+      for (const auto& n : r.changed)
+        std::fprintf(stderr, "skid-sim: %s: the generated region '%s' differs from the parameter tables\n", f.c_str(),
+                     n.c_str());
+      rc = 1;
+    }
+  }
+  if (rc != 0) std::fprintf(stderr, "skid-sim: regenerate with: skid-sim config-doc --write%s\n", all.c_str());
+  return rc;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -274,6 +331,7 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmd_run(argc - 2, argv + 2);
     if (cmd == "paper") return cmd_paper(argc - 2, argv + 2);
     if (cmd == "robot-config") return cmd_robot_config(argc - 2, argv + 2);
+    if (cmd == "config-doc") return cmd_config_doc(argc - 2, argv + 2);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::printf("%s", kUsage);
       return 0;

@@ -2,6 +2,8 @@
 // every table enforced (iterating the tables), the cross-field rules, the errors' file, key, range and line,
 // the writer's exact round trip, the lookup by key path, and the --node-ids option.
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -280,4 +282,20 @@ TEST(RobotFile, NodeIdsOption) {
     CHECK_FALSE_TEXT(skid::config_file::parse_node_ids(bad, c), bad);
     LONGS_EQUAL(1, c.drive_node_ids[0]);  // unchanged
   }
+}
+
+TEST(RobotFile, TheDocsExampleIsAValidRobotFile) {
+  std::ifstream in(SKID_SOURCE_DIR "/docs/robot-config.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  const std::size_t example = doc.find("## Example");
+  CHECK_TRUE(example != std::string::npos);
+  const std::size_t begin = doc.find("```yaml\n", example);
+  const std::size_t end = doc.find("```", begin + 8);
+  CHECK_TRUE(begin != std::string::npos && end != std::string::npos);
+  const RobotConfig r =
+      skid::config_file::parse_robot_config(doc.substr(begin + 8, end - begin - 8), "docs/robot-config.md");
+  STRCMP_EQUAL("can0", r.can.interface);
+  CHECK(r.trajectory.circle.heading == skid::trajectory::CircleHeading::kTangent);
 }

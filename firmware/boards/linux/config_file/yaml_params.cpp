@@ -102,8 +102,12 @@ class Reader {
       return false;
     };
     for (const LevelNode& ln : nodes) {
+      std::map<std::string, int> seen;  // a key twice in one mapping (YAML readers keep the first)
       for (const auto& kv : ln.node) {
         const std::string key = kv.first.Scalar();
+        if (const auto [it, fresh] = seen.emplace(key, line_number(kv.first)); !fresh)
+          fail(ln.src->file, join(path, key), "given twice in this mapping, first at line " + std::to_string(it->second),
+               kv.first);
         const auto it = groups.find(key);
         if (it != groups.end() && in_scope(it->second, *ln.src)) continue;
         std::string list;

@@ -217,6 +217,8 @@ TEST(RobotFile, ReadingErrorsNameFileKeyAllowedAndLine) {
                   error_of(kMinimal + "controllers: {active: pid}\n").c_str());
   STRCMP_CONTAINS("robot.yaml: vehicle: expected a mapping", error_of(kMinimal + "vehicle: 3\n").c_str());
   STRCMP_CONTAINS("robot.yaml: not valid YAML", error_of("name: [t\n").c_str());
+  STRCMP_CONTAINS("robot.yaml: vehicle.a_m: given twice in this mapping, first at line 5 (line 6)",
+                  error_of(kMinimal + "vehicle:\n  a_m: 0.4\n  a_m: 0.5\n").c_str());
   STRCMP_CONTAINS("terrain: unknown key", error_of(kMinimal + "terrain: {type: constant}\n").c_str());  // a plant key
   try {
     skid::config_file::load_robot_config("/nonexistent/robot.yaml");

@@ -32,10 +32,14 @@ template <class S>
 inline constexpr config::Param kControllersParams[] = {
     config::choice<&ControllersConfig<S>::active>("active", kControllerNames,
                                                   "the controller the firmware runs (skid-fw --controller overrides it)"),
-    config::section<&ControllersConfig<S>::iol>("iol", "the proposed controller, (15) and (20)-(25) with (42)"),
-    config::section<&ControllersConfig<S>::dfl>("dfl", "dynamic feedback linearization (docs/baselines.md)"),
+    // The sections are named as the controllers are (kControllerNames).
+    config::section<&ControllersConfig<S>::iol>(kControllerNames[static_cast<int>(ControllerKind::kIol)],
+                                                "the proposed controller, (15) and (20)-(25) with (42)"),
+    config::section<&ControllersConfig<S>::dfl>(kControllerNames[static_cast<int>(ControllerKind::kDfl)],
+                                                "dynamic feedback linearization (docs/baselines.md)"),
     config::section<&ControllersConfig<S>::backstepping>(
-        "backstepping", "the substitute adaptive backstepping law (docs/backstepping-substitute.md)"),
+        kControllerNames[static_cast<int>(ControllerKind::kBackstepping)],
+        "the substitute adaptive backstepping law (docs/backstepping-substitute.md)"),
 };
 
 template <class S>

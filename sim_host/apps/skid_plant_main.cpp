@@ -43,7 +43,7 @@ int usage_error(const std::string& msg) {
 }
 
 int run(int argc, char** argv) {
-  std::string file, iface, controller = "iol", out, ready_file, node_ids;
+  std::string file, iface, controller, out, ready_file, node_ids;
   bool exit_on_stop = false, wall_heartbeats = false;
   double idle_s = 0;
   for (int i = 1; i < argc; ++i) {
@@ -68,8 +68,8 @@ int run(int argc, char** argv) {
     else return usage_error("more than one scenario file given");
   }
   if (file.empty()) return usage_error("missing SCENARIO_FILE");
-  control::ControllerKind kind = control::ControllerKind::kIol;
-  if (!control::parse_controller_kind(controller.c_str(), kind))
+  control::ControllerKind kind = control::ControllerKind::kIol;  // names the CSV file only
+  if (!controller.empty() && !control::parse_controller_kind(controller.c_str(), kind))
     return usage_error("--controller must be iol, dfl or backstepping (got '" + controller + "')");
 
   sim::Scenario sc;

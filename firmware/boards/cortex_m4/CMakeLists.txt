@@ -87,9 +87,19 @@ set_tests_properties(m4_no_heap_none PROPERTIES FAIL_REGULAR_EXPRESSION "undefin
 # --- Sizes, stack and instructions per control step ----------------------------------------------------------
 string(JOIN " " _skid_qemu_command_line ${SKID_M4_QEMU_COMMAND})
 find_program(SKID_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+# The core is one static library per layer with sources (firmware/CMakeLists.txt); skid_core is their interface.
+get_property(_skid_layers GLOBAL PROPERTY SKID_CORE_LAYERS)
+set(_skid_core_archives "")
+foreach(_entry ${_skid_layers})
+  string(REGEX REPLACE "=.*" "" _layer "${_entry}")
+  get_target_property(_type skid_${_layer} TYPE)
+  if(_type STREQUAL "STATIC_LIBRARY")
+    list(APPEND _skid_core_archives $<TARGET_FILE:skid_${_layer}>)
+  endif()
+endforeach()
 add_custom_target(mcu-report
   COMMAND ${SKID_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/mcu-report
-    --build-dir ${CMAKE_BINARY_DIR} --image $<TARGET_FILE:skid-m4-replay> --core $<TARGET_FILE:skid_core>
+    --build-dir ${CMAKE_BINARY_DIR} --image $<TARGET_FILE:skid-m4-replay> --core ${_skid_core_archives}
     --root skid_mcu_control_step --qemu ${_skid_qemu_command_line}
   DEPENDS skid-m4-replay skid_core
   USES_TERMINAL VERBATIM

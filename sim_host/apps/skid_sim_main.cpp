@@ -2,6 +2,8 @@
 //
 //   skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware] [--out DIR] [--plot]
 //   skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]
+//   skid-sim robot-config SCENARIO_FILE [--out FILE]   the scenario's robot file (for skid-fw), to stdout without --out
+//   skid-sim config-doc --check|--write MARKDOWN...    the docs' reference tables from the parameter tables
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -10,14 +12,17 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "apps/config_doc.hpp"
 #include "apps/paper_tables.hpp"
 #include "apps/run_outputs.hpp"
+#include "config_file/robot_file.hpp"
 #include "scenario/scenario_parser.hpp"
 
 #ifndef SKID_SOURCE_DIR
@@ -33,7 +38,9 @@ constexpr const char* kUsage =
     "usage:\n"
     "  skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware]\n"
     "                             [--out DIR] [--plot]\n"
-    "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n";
+    "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
+    "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n"
+    "  skid-sim config-doc --check|--write MARKDOWN...\n";
 
 int usage_error(const std::string& msg) {
   std::fprintf(stderr, "skid-sim: %s\n%s", msg.c_str(), kUsage);
@@ -108,10 +115,9 @@ int cmd_run(int argc, char** argv) {
   }
   if (file.empty()) return usage_error("run needs a SCENARIO_FILE");
   std::vector<ControllerKind> kinds;
-  if (controller == "iol") kinds = {ControllerKind::kIol};
-  else if (controller == "dfl") kinds = {ControllerKind::kDfl};
-  else if (controller == "backstepping") kinds = {ControllerKind::kBackstepping};
-  else if (controller == "all") kinds = {ControllerKind::kDfl, ControllerKind::kBackstepping, ControllerKind::kIol};
+  ControllerKind one = ControllerKind::kIol;
+  if (controller == "all") kinds = {ControllerKind::kDfl, ControllerKind::kBackstepping, ControllerKind::kIol};
+  else if (skid::control::parse_controller_kind(controller.c_str(), one)) kinds = {one};
   else return usage_error("--controller must be one of iol, dfl, backstepping, all (got '" + controller + "')");
   if (mode != "paper" && mode != "firmware") return usage_error("--mode must be paper or firmware (got '" + mode + "')");
 
@@ -129,7 +135,7 @@ int cmd_run(int argc, char** argv) {
     const auto r = skid::sim::run_one(sc, k, mode == "paper" ? Mode::kPaper : Mode::kFirmware, out);
     print_result(r);
     if (!r.result.completed) {
-      std::fprintf(stderr, "skid-sim: %s with %s: %s\n", sc.name.c_str(), skid::control::to_string(k),
+      std::fprintf(stderr, "skid-sim: %s with %s: %s\n", sc.robot.name, skid::control::to_string(k),
                    r.result.failure.c_str());
       rc = 3;
     }
@@ -208,7 +214,7 @@ int cmd_paper(int argc, char** argv) {
     print_result(j.firmware);
     in.paper_runs.push_back(j.paper);
     in.firmware_runs.push_back(j.firmware);
-    if (sweep) in.rates.push_back({j.sc->name, j.kind, j.sweep});
+    if (sweep) in.rates.push_back({j.sc->robot.name, j.kind, j.sweep});
   }
   const std::string md = skid::sim::paper_report_markdown(in);
   std::printf("\n%s", md.c_str());
@@ -223,6 +229,99 @@ int cmd_paper(int argc, char** argv) {
   return 0;
 }
 
+bool read_file(const std::string& path, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return !in.bad();
+}
+
+bool write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  return static_cast<bool>(out);
+}
+
+int cmd_robot_config(int argc, char** argv) {
+  std::string file, out;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out") out = option_value(argc, argv, i, "--out");
+    else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
+    else if (file.empty()) file = a;
+    else return usage_error("more than one scenario file given");
+  }
+  if (file.empty()) return usage_error("robot-config needs a SCENARIO_FILE");
+  skid::sim::Scenario sc;
+  try {
+    sc = skid::sim::load_scenario(file);
+  } catch (const skid::sim::ScenarioError& e) {
+    std::fprintf(stderr, "skid-sim: %s\n", e.what());
+    return 2;
+  }
+  const std::string text = skid::config_file::robot_config_yaml(
+      sc.robot, "Robot configuration of the scenario " + file + ", written by skid-sim robot-config.\n"
+                "skid-fw runs on it; its keys: docs/robot-config.md.");
+  if (out.empty()) {
+    std::fputs(text.c_str(), stdout);
+    return 0;
+  }
+  const std::size_t slash = out.rfind('/');
+  if (slash != std::string::npos && slash > 0 && !make_output_dir(out.substr(0, slash))) return 1;
+  if (!write_file(out, text)) {
+    std::fprintf(stderr, "skid-sim: cannot write %s: %s\n", out.c_str(), std::strerror(errno));
+    return 1;
+  }
+  return 0;
+}
+
+int cmd_config_doc(int argc, char** argv) {
+  bool check = false, write = false;
+  std::vector<std::string> files;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--check") check = true;
+    else if (a == "--write") write = true;
+    else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
+    else files.push_back(a);
+  }
+  if (check == write || files.empty()) return usage_error("config-doc needs --check or --write and MARKDOWN files");
+  std::string all;
+  for (const auto& f : files) all += " " + f;
+  int rc = 0;
+  for (const auto& f : files) {
+    std::string text;
+    if (!read_file(f, text)) {
+      std::fprintf(stderr, "skid-sim: cannot read %s\n", f.c_str());
+      return 2;
+    }
+    const skid::sim::ConfigDocResult r = skid::sim::regenerate_config_doc(text);
+    if (r.malformed || !r.unknown.empty()) {
+      std::fprintf(stderr, "skid-sim: %s: %s\n", f.c_str(),
+                   r.malformed ? "a BEGIN GENERATED marker without its END" : ("no generator for region '" + r.unknown.front() + "'").c_str());
+      return 2;
+    }
+    if (r.changed.empty()) continue;
+    if (write) {
+      if (!write_file(f, r.text)) {
+        std::fprintf(stderr, "skid-sim: cannot write %s: %s\n", f.c_str(), std::strerror(errno));
+        return 1;
+      }
+      std::printf("skid-sim: %s: regenerated", f.c_str());
+      for (const auto& n : r.changed) std::printf(" %s", n.c_str());
+      std::printf("\n");
+    } else {
+      for (const auto& n : r.changed)
+        std::fprintf(stderr, "skid-sim: %s: the generated region '%s' differs from the parameter tables\n", f.c_str(),
+                     n.c_str());
+      rc = 1;
+    }
+  }
+  if (rc != 0) std::fprintf(stderr, "skid-sim: regenerate with: skid-sim config-doc --write%s\n", all.c_str());
+  return rc;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -231,6 +330,8 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "run") return cmd_run(argc - 2, argv + 2);
     if (cmd == "paper") return cmd_paper(argc - 2, argv + 2);
+    if (cmd == "robot-config") return cmd_robot_config(argc - 2, argv + 2);
+    if (cmd == "config-doc") return cmd_config_doc(argc - 2, argv + 2);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::printf("%s", kUsage);
       return 0;

@@ -2,9 +2,9 @@
 # docs/skid.dbc against a capture: skid-fw + skid-plant (lock-step) run a shortened paper-poly over vcan
 # while candump -L records the bus; decode_capture.py decodes the capture with canmatrix (Debian
 # python3-canmatrix, an independent DBC library) and compares it with skid-fw's control CSV.
-#   dbc_capture.sh SKID_FW SKID_PLANT SCENARIO_YAML DBC DURATION_S
+#   dbc_capture.sh SKID_SIM SKID_FW SKID_PLANT SCENARIO_YAML DBC DURATION_S
 set -euo pipefail
-fw=$1 plant=$2 src=$3 dbc=$4 duration=$5
+sim=$1 fw=$2 plant=$3 src=$4 dbc=$5 duration=$6
 here=$(cd "$(dirname "$0")" && pwd)
 iface="${SKID_VCAN_IFACE:-vcan0}"
 work=$(mktemp -d "${TMPDIR:-/tmp}/dbc_capture.XXXXXX")
@@ -24,6 +24,8 @@ period=$(awk -v r="$rate" 'BEGIN { printf "%.6g", 1 / r }')
 sed -e "s/^duration_s:.*/duration_s: $duration/" -e "s/rms_window_s: *\[[^]]*\]/rms_window_s: [0, $duration]/" \
     -e "s/log_period_s: *[0-9.e+-]*/log_period_s: $period/" "$src" > "$scenario"
 grep -q "log_period_s: $period" "$scenario" || { echo "dbc_capture: could not set log_period_s" >&2; exit 1; }
+robot="$work/$name.robot.yaml"  # skid-fw runs on the scenario's robot file
+"$sim" robot-config "$scenario" --out "$robot"
 
 # Marker frames 0x7FF (not part of the protocol; the decoder drops them) bracket the run: candump records
 # once the first one shows in the capture, and has written every frame of the run once the second does.
@@ -41,7 +43,7 @@ candump -L -d -r 4194304 "$iface" > "$work/capture.log" &
 dump_pid=$!
 marker 00
 
-"$here/../sim_host/apps/hil_pair.sh" "$fw" "$plant" "$scenario" iol "$work/run" > "$work/pair.log" 2>&1 || { cat "$work/pair.log"; exit 1; }
+"$here/../sim_host/apps/hil_pair.sh" "$fw" "$plant" "$scenario" "$robot" iol "$work/run" > "$work/pair.log" 2>&1 || { cat "$work/pair.log"; exit 1; }
 marker 01
 kill "$dump_pid"
 wait "$dump_pid" 2>/dev/null || true

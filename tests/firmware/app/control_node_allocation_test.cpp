@@ -49,7 +49,7 @@ TEST_GROUP(ControlNodeAllocation) {
   control::IolController<double> iol{control::ControllerModel<double>{}, control::IolGains<double>{}};
   void setup() override {
     trajectory::TrajectoryConfig<double> tc;
-    tc.kind = trajectory::TrajectoryKind::kPolynomial;
+    tc.type = trajectory::TrajectoryKind::kPolynomial;
     CHECK(traj.init(tc).ok());
   }
 };

@@ -9,6 +9,16 @@ skid_add_vcan_test(hil_byte_identity IFACE vcan_hil_id TIMEOUT 600
   LABELS hil)
 # Real-time mode over vcan completes and prints its statistics (no timing thresholds).
 skid_add_vcan_test(hil_realtime_completes IFACE vcan_hil_rt TIMEOUT 300
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_realtime.sh $<TARGET_FILE:skid-fw> $<TARGET_FILE:skid-plant>
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_realtime.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw> $<TARGET_FILE:skid-plant>
           ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml iol 3 100
   LABELS hil)
+
+# The reference tables of the configuration docs are generated from the parameter tables: the committed docs must
+# match (regenerate: skid-sim config-doc --write docs/scenario-format.md docs/robot-config.md), and the check fails
+# on a changed table.
+add_test(NAME config_docs_match_the_tables
+         COMMAND $<TARGET_FILE:skid-sim> config-doc --check ${PROJECT_SOURCE_DIR}/docs/scenario-format.md
+                 ${PROJECT_SOURCE_DIR}/docs/robot-config.md)
+add_test(NAME config_doc_check_detects_a_stale_doc
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/config_doc_test.sh $<TARGET_FILE:skid-sim> ${PROJECT_SOURCE_DIR}/docs/robot-config.md)
+set_tests_properties(config_docs_match_the_tables config_doc_check_detects_a_stale_doc PROPERTIES LABELS "docs")

@@ -35,7 +35,7 @@ function(skid_core_layer name)
 endfunction()
 
 skid_core_layer(config)
-skid_core_layer(math DEPENDS config)
+skid_core_layer(math DEPENDS config SOURCES math/fixed/q31_32.cpp)
 skid_core_layer(model DEPENDS math)
 skid_core_layer(trajectory DEPENDS model SOURCES trajectory/instantiations.cpp)
 skid_core_layer(control DEPENDS trajectory

@@ -1,0 +1,5 @@
+find_package(Threads REQUIRED)
+skid_add_test(fixed_point_tests
+  SOURCES fixed/arithmetic_test.cpp fixed/elementary_test.cpp fixed/events_test.cpp fixed/wide_uint_test.cpp
+          fixed/eigen_test.cpp
+  LIBS skid_math Threads::Threads)

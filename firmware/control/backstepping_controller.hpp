@@ -277,5 +277,7 @@ extern template struct BacksteppingGains<double>;
 extern template struct BacksteppingGains<float>;
 extern template class BacksteppingController<double>;
 extern template class BacksteppingController<float>;
+extern template struct BacksteppingGains<math::fixed::Q31_32>;
+extern template class BacksteppingController<math::fixed::Q31_32>;
 
 }  // namespace skid::control

@@ -7,5 +7,7 @@ template struct BacksteppingGains<double>;
 template struct BacksteppingGains<float>;
 template class BacksteppingController<double>;
 template class BacksteppingController<float>;
+template struct BacksteppingGains<math::fixed::Q31_32>;
+template class BacksteppingController<math::fixed::Q31_32>;
 
 }  // namespace skid::control

@@ -205,5 +205,7 @@ extern template class DflController<double>;
 extern template class DflController<float>;
 extern template struct DflGains<double>;
 extern template struct DflGains<float>;
+extern template class DflController<math::fixed::Q31_32>;
+extern template struct DflGains<math::fixed::Q31_32>;
 
 }  // namespace skid::control

@@ -8,6 +8,7 @@ const char* to_string(ControlStatus s) {
     case ControlStatus::kSingularGain: return "singular-gain";
     case ControlStatus::kVelocityFloor: return "velocity-floor";
     case ControlStatus::kNonFinite: return "non-finite";
+    case ControlStatus::kSaturated: return "saturated";
   }
   return "unknown";
 }

@@ -6,12 +6,19 @@
 // simulator can integrate x_c together with the plant (paper mode, controller evaluated at every
 // Runge-Kutta stage). step() is the firmware's entry: it evaluates with the controller's own state
 // and advances that state over one control period. Neither allocates, locks, logs or throws.
+//
+// Arithmetic events. Each instance owns the counters of what its scalar's arithmetic ran into
+// (saturations, divisions by zero, domain errors: math/arithmetic_events.hpp; always zero for double and
+// float). step() and evaluate_counted() activate them around the evaluation, and report a step whose
+// arithmetic had an event as ControlStatus::kSaturated. A bare evaluate() counts into whatever sink is
+// active (the thread's fallback when none).
 #pragma once
 
 #include <cstdint>
 
 #include <Eigen/Core>
 
+#include "math/arithmetic_events.hpp"
 #include "model/vehicle_state.hpp"
 #include "trajectory/reference_sample.hpp"
 
@@ -22,6 +29,8 @@ enum class ControlStatus : std::uint8_t {
   kSingularGain,      ///< IOL: det(K G) of (27) below the configured threshold; u held at zero
   kVelocityFloor,     ///< DFL: |vx| below the floor, the division by vx was regularised
   kNonFinite,         ///< an input or the result was not finite; u set to zero
+  kSaturated,         ///< fixed point: the arithmetic of this evaluation saturated (or divided by zero); u is
+                      ///< the saturated result. Takes precedence over kVelocityFloor, not over the two above.
 };
 
 const char* to_string(ControlStatus s);
@@ -77,17 +86,58 @@ class TrackingController {
 
   void reset(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x) { xc_ = initial_state(ref, x); }
 
-  /// Firmware step: output at the current state, then x_c advanced over dt_s (forward Euler and projection).
-  ControlOutput<S> step(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x, S dt_s) {
-    State xc_dot = State::Zero();
-    const ControlOutput<S> out = evaluate(ref, x, xc_, &xc_dot);
-    xc_ += dt_s * xc_dot;
-    project(xc_);
+  /// evaluate() with this instance's arithmetic counters active; kSaturated when they moved.
+  ControlOutput<S> evaluate_counted(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
+                                    const State& xc, State* xc_dot) const {
+    const std::uint32_t before = events_.total();
+    ControlOutput<S> out;
+    {
+      const math::ArithmeticScope<S> scope(events_);
+      out = evaluate(ref, x, xc, xc_dot);
+    }
+    if (events_.total() != before) mark_saturated(out);
     return out;
+  }
+
+  /// Firmware step: output at the current state, then x_c advanced over dt_s (forward Euler and projection),
+  /// all with this instance's arithmetic counters active. Virtual so that an adapter across scalar types
+  /// (control/scalar_boundary_controller.hpp) integrates in its inner controller's scalar.
+  virtual ControlOutput<S> step(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x, S dt_s) {
+    return advance(xc_, ref, x, dt_s);
+  }
+
+  /// The step from an explicit controller state: output at xc, then xc advanced over dt_s (forward Euler and
+  /// projection), counted like step(). step() is advance() on the instance's own state.
+  ControlOutput<S> advance(State& xc, const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
+                           S dt_s) const {
+    const std::uint32_t before = events_.total();
+    ControlOutput<S> out;
+    {
+      const math::ArithmeticScope<S> scope(events_);
+      State xc_dot = State::Zero();
+      out = evaluate(ref, x, xc, &xc_dot);
+      xc += dt_s * xc_dot;
+      project(xc);
+    }
+    if (events_.total() != before) mark_saturated(out);
+    return out;
+  }
+
+  /// What this instance's arithmetic ran into since construction or clear_arithmetic_events().
+  const math::ArithmeticEvents& arithmetic_events() const { return events_; }
+  void clear_arithmetic_events() { events_ = {}; }
+  /// The sink itself, for the boundary adapter's conversions into S (control/scalar_boundary_controller.hpp).
+  math::ArithmeticEvents& arithmetic_events_for_boundary() const { return events_; }
+
+  static void mark_saturated(ControlOutput<S>& out) {
+    if (out.status == ControlStatus::kOk || out.status == ControlStatus::kVelocityFloor) {
+      out.status = ControlStatus::kSaturated;
+    }
   }
 
  protected:
   State xc_ = State::Zero();
+  mutable math::ArithmeticEvents events_{};
 };
 
 }  // namespace skid::control

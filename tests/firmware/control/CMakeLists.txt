@@ -8,3 +8,7 @@ endforeach()
 if(NOT SKID_SANITIZE)
   skid_add_test(allocation_free_tests SOURCES allocation_free_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp LIBS skid_core)
 endif()
+
+skid_add_test(fixed_point_control_tests
+  SOURCES scalar_boundary_controller_test.cpp fixed_point_range_test.cpp
+  LIBS skid_core)

@@ -1,5 +1,6 @@
 // The control steps of all three controllers, and the trajectory sampling that feeds them, perform no
-// heap allocation. Two independent guards: the interposed malloc counter (tests/support/allocation_counter)
+// heap allocation, in double, float and the fixed-point Q31.32 (also through the double <-> fixed boundary
+// adapter the control node can hold). Two independent guards: the interposed malloc counter (tests/support/allocation_counter)
 // and Eigen's EIGEN_RUNTIME_NO_MALLOC check, armed for the code instantiated in this translation unit.
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <atomic>
@@ -12,6 +13,8 @@
 #include "control/backstepping_controller.hpp"
 #include "control/dfl_controller.hpp"
 #include "control/iol_controller.hpp"
+#include "control/scalar_boundary_controller.hpp"
+#include "math/fixed/q31_32.hpp"
 #include "support/allocation_counter.hpp"
 #include "trajectory/any_trajectory.hpp"
 
@@ -83,3 +86,21 @@ TEST(AllocationFree, TheCounterSeesAnAllocation) {
 TEST(AllocationFree, ControlStepsInDouble) { check_all_controllers<double>(); }
 
 TEST(AllocationFree, ControlStepsInFloat) { check_all_controllers<float>(); }
+
+TEST(AllocationFree, ControlStepsInFixedPoint) { check_all_controllers<skid::math::fixed::Q31_32>(); }
+
+TEST(AllocationFree, FixedPointControllersBehindTheDoubleBoundary) {
+  using Q = skid::math::fixed::Q31_32;
+  static skid::trajectory::AnyTrajectory<double> traj;
+  skid::trajectory::TrajectoryConfig<double> cfg;
+  cfg.kind = skid::trajectory::TrajectoryKind::kPolynomial;
+  CHECK(traj.init(cfg).ok());
+  const skid::control::ControllerModel<Q> model{};
+  skid::control::IolController<Q> iol(model, skid::control::IolGains<Q>{});
+  skid::control::DflController<Q> dfl(model, skid::control::DflGains<Q>{});
+  skid::control::BacksteppingController<Q> bs(model, skid::control::BacksteppingGains<Q>{});
+  skid::control::ScalarBoundaryController<Q> a(iol), b(dfl), c(bs);
+  LONGS_EQUAL(0, allocations_over_run<double>(a, traj));
+  LONGS_EQUAL(0, allocations_over_run<double>(b, traj));
+  LONGS_EQUAL(0, allocations_over_run<double>(c, traj));
+}

@@ -22,7 +22,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Build-time checks (tools/check-layers) where the build machine has python3.
 find_package(Python3 COMPONENTS Interpreter QUIET)
 
-# Tests are registered by tests/ (host, aarch64 under qemu-user) and by firmware/boards/cortex_m4 (the
+# Tests are registered by tests/ (host, aarch64 under qemu-user) and by firmware/boards/mps2 (the
 # bare-metal image under qemu-system-arm), so CTest is enabled in every configuration.
 enable_testing()
 

@@ -1,7 +1,7 @@
 # Board entry points. Each board folder is added only for the target it runs on.
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND CMAKE_CXX_COMPILER MATCHES "arm-none-eabi")
   if(SKID_BUILD_BAREMETAL_IMAGE)
-    add_subdirectory(cortex_m4)  # bare-metal test image, run under qemu-system-arm
+    add_subdirectory(mps2)  # bare-metal test images (Cortex-M4F, Cortex-M3), run under qemu-system-arm
   endif()
 elseif(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/linux/CMakeLists.txt)

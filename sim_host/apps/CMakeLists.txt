@@ -7,7 +7,7 @@ add_executable(skid-sim skid_sim_main.cpp)
 target_compile_definitions(skid-sim PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(skid-sim PRIVATE skid_apps_common Threads::Threads skid_warnings)
 
-# Host generator of the Cortex-M4 replay data (firmware/boards/cortex_m4 builds it in a nested host build).
+# Host generator of the MPS2 images' replay data (firmware/boards/mps2 builds it in a nested host build).
 add_executable(skid-replay-recorder replay_recorder.cpp)
 target_link_libraries(skid-replay-recorder PRIVATE skid_sim skid_warnings)
 

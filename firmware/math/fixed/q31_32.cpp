@@ -83,12 +83,15 @@ constexpr std::uint64_t kPiOver4Q64 = 0xc90fdaa22168c235ULL;
 constexpr Raw kPiOver2Q61 = 0x3243f6a8885a308d;
 constexpr Raw kPiQ61 = 0x6487ed5110b4611a;
 
-struct SinCos62 {
-  Raw s, c;
+/// An angle reduced to a quarter turn: x = (quadrant + a) pi/2 with a in [0, 1), and the angle theta in
+/// [0, pi/4] (Q1.62) whose sine or cosine the series evaluate: theta = a pi/2, or pi/2 - a pi/2 (reflected).
+struct ReducedAngle {
+  unsigned quadrant;
+  bool reflected;
+  Raw theta;
 };
 
-/// sin and cos of the Q31.32 angle with raw word x, in Q1.62.
-SinCos62 sincos62(Raw x) {
+ReducedAngle reduce(Raw x) {
   // Fraction of a turn, Q0.64: frac(|x| / 2 pi), from the 160-bit product |x| * 2^96 / (2 pi) (bits 64..127
   // of it, where |x| carries 2^32). The neglected low bits are below 2^-64 of a turn.
   const std::uint64_t ax = magnitude(x);
@@ -99,27 +102,28 @@ SinCos62 sincos62(Raw x) {
   if (x < 0) phase = std::uint64_t{0} - phase;
 
   // Quadrant, then the reflection about pi/4 so that the series see theta in [0, pi/4].
-  const unsigned quadrant = static_cast<unsigned>(phase >> 62);
+  ReducedAngle r{static_cast<unsigned>(phase >> 62), false, 0};
   std::uint64_t u = phase & ((std::uint64_t{1} << 62) - 1);  // Q0.62 of a quarter turn
-  const bool reflected = u > (std::uint64_t{1} << 61);
-  if (reflected) u = (std::uint64_t{1} << 62) - u;
+  r.reflected = u > (std::uint64_t{1} << 61);
+  if (r.reflected) u = (std::uint64_t{1} << 62) - u;
   // theta = u * (pi/2) / 2^62 in Q1.62 = u * (pi/4 * 2^64) / 2^63.
   const U128 t = detail::add(detail::mul_u64(u, kPiOver4Q64), std::uint64_t{1} << 62);
-  const auto theta = static_cast<Raw>((t.hi << 1) | (t.lo >> 63));
-  const Raw z = mul62(theta, theta);
-  Raw s = mul62(theta, horner62(kSinSeries, z));
-  Raw c = horner62(kCosSeries, z);
-  if (reflected) {
-    const Raw tmp = s;
-    s = c;
-    c = tmp;
-  }
-  switch (quadrant) {
-    case 0: return {s, c};
-    case 1: return {c, -s};
-    case 2: return {-s, -c};
-    default: return {-c, s};
-  }
+  r.theta = static_cast<Raw>((t.hi << 1) | (t.lo >> 63));
+  return r;
+}
+
+Raw sin_series62(Raw theta) { return mul62(theta, horner62(kSinSeries, mul62(theta, theta))); }
+Raw cos_series62(Raw theta) { return horner62(kCosSeries, mul62(theta, theta)); }
+
+/// sin (cosine = false) or cos (cosine = true) of the Q31.32 angle with raw word x, in Q1.62. Per quadrant q
+/// of x = q pi/2 + a: sin x = (sin a, cos a, -sin a, -cos a)[q], cos x = (cos a, -sin a, -cos a, sin a)[q],
+/// and sin a = cos theta, cos a = sin theta when reflected. Only the one series needed is evaluated.
+Raw sin_or_cos62(Raw x, bool cosine) {
+  const ReducedAngle r = reduce(x);
+  const unsigned q = r.quadrant + (cosine ? 1u : 0u);  // cos x = sin(x + pi/2)
+  const bool use_cos_of_a = (q & 1u) != 0;
+  const Raw v = use_cos_of_a != r.reflected ? cos_series62(r.theta) : sin_series62(r.theta);
+  return (q & 2u) != 0 ? -v : v;
 }
 
 Q31_32 from62(Raw v) { return Q31_32::from_raw(round_shift(v, 30)); }
@@ -184,9 +188,9 @@ Q31_32 operator/(Q31_32 a, Q31_32 b) {
   return Q31_32::from_raw(negative ? -m : m);
 }
 
-Q31_32 sin(Q31_32 x) { return from62(sincos62(x.raw()).s); }
+Q31_32 sin(Q31_32 x) { return from62(sin_or_cos62(x.raw(), false)); }
 
-Q31_32 cos(Q31_32 x) { return from62(sincos62(x.raw()).c); }
+Q31_32 cos(Q31_32 x) { return from62(sin_or_cos62(x.raw(), true)); }
 
 Q31_32 atan2(Q31_32 y, Q31_32 x) {
   if (x.raw() == 0 && y.raw() == 0) return Q31_32();

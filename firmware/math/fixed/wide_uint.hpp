@@ -26,6 +26,11 @@ constexpr U128 add(U128 a, U128 b) {
   return {a.hi + b.hi + (lo < b.lo ? 1u : 0u), lo};
 }
 
+constexpr bool less(U128 a, U128 b) { return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo); }
+
+/// a - b for a >= b.
+constexpr U128 sub(U128 a, U128 b) { return {a.hi - b.hi - (a.lo < b.lo ? 1u : 0u), a.lo - b.lo}; }
+
 /// a << s for 0 <= s < 128.
 constexpr U128 shl(U128 a, int s) {
   if (s == 0) return a;
@@ -60,26 +65,66 @@ constexpr U128 mul_u64_portable(std::uint64_t a, std::uint64_t b) {
   return {p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32), (mid << 32) | (p00 & kLow32)};
 }
 
-/// floor(n / d) and n mod d for d != 0, by shift and subtract from n's highest bit.
+/// floor(n / d) and n mod d for d != 0: long division in base 2^32 (Knuth, TAOCP vol. 2, 4.3.1, algorithm D),
+/// each quotient digit estimated by a 64 / 32 division and corrected at most twice. On a 32-bit target this is
+/// a few 64 / 32 divisions instead of one subtraction per bit.
 constexpr U128 div_u128_u64_portable(U128 n, std::uint64_t d, std::uint64_t& rem) {
-  U128 q{};
-  std::uint64_t r = 0;
-  const int top = n.hi != 0 ? 64 + bit_length(n.hi) : bit_length(n.lo);
-  for (int i = top - 1; i >= 0; --i) {
-    const std::uint64_t bit = i >= 64 ? (n.hi >> (i - 64)) & 1u : (n.lo >> i) & 1u;
-    const bool carry = (r >> 63) != 0;
-    r = (r << 1) | bit;
-    if (carry || r >= d) {
-      r -= d;
-      if (i >= 64) {
-        q.hi |= std::uint64_t{1} << (i - 64);
-      } else {
-        q.lo |= std::uint64_t{1} << i;
-      }
+  constexpr std::uint64_t kBase = std::uint64_t{1} << 32;
+  constexpr std::uint64_t kMask = kBase - 1;
+  std::uint32_t u[5] = {static_cast<std::uint32_t>(n.lo), static_cast<std::uint32_t>(n.lo >> 32),
+                        static_cast<std::uint32_t>(n.hi), static_cast<std::uint32_t>(n.hi >> 32), 0};
+  std::uint32_t q[4] = {0, 0, 0, 0};
+  int m = 4;  // significant digits of n
+  while (m > 0 && u[m - 1] == 0) --m;
+  if ((d >> 32) == 0) {
+    // One-digit divisor: schoolbook, one 64 / 32 division per digit.
+    std::uint64_t k = 0;
+    for (int j = m - 1; j >= 0; --j) {
+      const std::uint64_t cur = (k << 32) | u[j];
+      q[j] = static_cast<std::uint32_t>(cur / d);
+      k = cur - static_cast<std::uint64_t>(q[j]) * d;
     }
+    rem = k;
+    return {(static_cast<std::uint64_t>(q[3]) << 32) | q[2], (static_cast<std::uint64_t>(q[1]) << 32) | q[0]};
   }
-  rem = r;
-  return q;
+  if (m < 2 || (m == 2 && ((static_cast<std::uint64_t>(u[1]) << 32) | u[0]) < d)) {
+    rem = (static_cast<std::uint64_t>(u[1]) << 32) | u[0];
+    return {};
+  }
+  // Two-digit divisor, normalised so that its top bit is set; n shifted alike into m + 1 digits.
+  const int s = 63 - (bit_length(d) - 1);
+  const std::uint64_t dn = d << s;
+  const std::uint32_t v1 = static_cast<std::uint32_t>(dn >> 32), v0 = static_cast<std::uint32_t>(dn);
+  std::uint32_t un[5] = {0, 0, 0, 0, 0};
+  for (int i = m; i >= 0; --i) {
+    const std::uint64_t hi = i < 5 ? static_cast<std::uint64_t>(u[i]) << s : 0;
+    const std::uint64_t lo = i > 0 && s > 0 ? static_cast<std::uint64_t>(u[i - 1]) >> (32 - s) : 0;
+    un[i] = static_cast<std::uint32_t>((hi | lo) & kMask);
+  }
+  for (int j = m - 2; j >= 0; --j) {
+    const std::uint64_t num = (static_cast<std::uint64_t>(un[j + 2]) << 32) | un[j + 1];
+    std::uint64_t qhat = num / v1;
+    std::uint64_t rhat = num - qhat * v1;
+    while (qhat >= kBase || qhat * v0 > ((rhat << 32) | un[j])) {
+      --qhat;
+      rhat += v1;
+      if (rhat >= kBase) break;
+    }
+    // un[j..j+2] -= qhat * dn; qhat is at most one too large (then the divisor is added back).
+    U128 p = mul_u64_portable(qhat, dn);
+    const U128 w{un[j + 2], (static_cast<std::uint64_t>(un[j + 1]) << 32) | un[j]};
+    if (less(w, p)) {
+      --qhat;
+      p = sub(p, U128{0, dn});
+    }
+    const U128 r = sub(w, p);
+    un[j] = static_cast<std::uint32_t>(r.lo);
+    un[j + 1] = static_cast<std::uint32_t>(r.lo >> 32);
+    un[j + 2] = static_cast<std::uint32_t>(r.hi);
+    q[j] = static_cast<std::uint32_t>(qhat);
+  }
+  rem = ((static_cast<std::uint64_t>(un[1]) << 32) | un[0]) >> s;  // < d: the top digit is zero
+  return {(static_cast<std::uint64_t>(q[3]) << 32) | q[2], (static_cast<std::uint64_t>(q[1]) << 32) | q[0]};
 }
 
 #if defined(__SIZEOF_INT128__)

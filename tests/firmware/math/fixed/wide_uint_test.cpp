@@ -34,6 +34,19 @@ TEST(WideUint, PortableProductAndQuotientEqualTheNativeOnes) {
     const int sa = static_cast<int>(rnd.next() % 64u), sb = static_cast<int>(rnd.next() % 64u);
     check(rnd.next() >> sa, rnd.next() >> sb);
   }
+  // Quotients of every width: numerators of 0..128 bits by divisors of 1..64 bits, and the add-back case
+  // of long division (numerator digits just below a multiple of the divisor).
+  for (int k = 0; k < 1000000; ++k) {
+    const int bn = static_cast<int>(rnd.next() % 129u), bd = 1 + static_cast<int>(rnd.next() % 64u);
+    U128 n{rnd.next(), rnd.next()};
+    n = bn == 0 ? U128{} : shr(n, 128 - bn);
+    const std::uint64_t d = (rnd.next() >> (64 - bd)) | (std::uint64_t{1} << (bd - 1));
+    if ((k & 7) == 0) n = add(mul_u64_portable(rnd.next() >> 32, d), rnd.next() % 3u);
+    std::uint64_t r1 = 0, r2 = 0;
+    const U128 q1 = div_u128_u64_portable(n, d, r1);
+    const U128 q2 = div_u128_u64(n, d, r2);
+    if (!(q1 == q2) || r1 != r2) FAIL("portable quotient differs");
+  }
 }
 #endif
 

@@ -1,4 +1,4 @@
-// Start-up code of the Cortex-M4 test image: vector table, reset handler, fault handlers and the few
+// Start-up code of the MPS2 test images (Cortex-M4F on AN386, Cortex-M3 on AN385): vector table, reset handler, fault handlers and the few
 // C/C++ run-time hooks a freestanding image needs. Linked with -nostartfiles (no crt0): the reset
 // handler below is the entry point.
 #include <cstddef>
@@ -9,7 +9,7 @@
 #include "text_line.hpp"
 
 extern "C" {
-// Linker-script symbols (mps2_an386.ld).
+// Linker-script symbols (mps2.ld).
 extern std::uint32_t __stack_top__;
 extern std::uint32_t __data_start__, __data_end__, __data_load__;
 extern std::uint32_t __bss_start__, __bss_end__;
@@ -26,8 +26,10 @@ namespace {
 
 volatile std::uint32_t& reg(std::uintptr_t address) { return *reinterpret_cast<volatile std::uint32_t*>(address); }
 
+#if defined(__ARM_FP)
 constexpr std::uintptr_t kScbCpacr = 0xE000ED88;  // Coprocessor Access Control Register (ARMv7-M ARM, B3.2.20)
 constexpr std::uint32_t kCp10Cp11Full = 0xFu << 20;  // CP10, CP11 (the FPU): full access
+#endif
 constexpr std::uintptr_t kScbCfsr = 0xE000ED28;   // Configurable Fault Status Register
 constexpr std::uintptr_t kScbIcsr = 0xE000ED04;   // Interrupt Control and State Register (VECTACTIVE in 8:0)
 
@@ -60,9 +62,11 @@ extern "C" __attribute__((section(".vectors"), used)) const VectorEntry g_vector
 };
 
 extern "C" [[noreturn]] void Reset_Handler() {
-  // The FPU first: with -mfloat-abi=hard any later code may use it.
+#if defined(__ARM_FP)
+  // The FPU first: with -mfloat-abi=hard any later code may use it. (A Cortex-M3 has none.)
   reg(kScbCpacr) = reg(kScbCpacr) | kCp10Cp11Full;
   asm volatile("dsb\n\tisb" ::: "memory");
+#endif
 
   // .data from its load address in flash, .bss zeroed (volatile: no call to memcpy/memset before init).
   const volatile std::uint32_t* src = &__data_load__;

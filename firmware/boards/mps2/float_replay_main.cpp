@@ -1,4 +1,4 @@
-// Cortex-M4 test image: replays a recorded paper-poly run (sim_host/apps/replay_recorder.cpp, header
+// Cortex-M4F test image: replays a recorded paper-poly run (sim_host/apps/replay_recorder.cpp, header
 // generated at build time) through IolController<float> and checks its forces against the host's
 // double results. Also measures, per control step, the executed instructions and the stack used.
 // Exit status 0: every sample within tolerance.

@@ -1,5 +1,6 @@
-/* Linker script of the Cortex-M4 test image for the ARM MPS2 board with the AN386 FPGA image
- * (Cortex-M4F), as emulated by qemu-system-arm -M mps2-an386. Memory map (AN386 application note):
+/* Linker script of the test images for the ARM MPS2 board with the AN386 (Cortex-M4F) or AN385 (Cortex-M3)
+ * FPGA image, as emulated by qemu-system-arm -M mps2-an386 / mps2-an385. Both share the memory map
+ * (AN385, AN386 application notes):
  *   0x00000000 ZBT SSRAM1, 4 MiB: vector table and code (plays the role of flash; the CPU fetches the
  *              initial SP and the reset vector from address 0)
  *   0x20000000 ZBT SSRAM2/3, 4 MiB: data, bss, stack

@@ -3,7 +3,7 @@
 // QEMU emulates no DWT cycle counter. Run with -icount shift=0, its virtual clock advances exactly
 // 1 ns per executed instruction, and the MPS2 SysTick (CLKSOURCE = processor clock, 25 MHz) then
 // decrements once every 40 instructions. calibrate() measures that ratio on a loop of known length
-// instead of assuming it. Counts are instructions, not Cortex-M4 cycles (docs/cross-builds.md).
+// instead of assuming it. Counts are instructions, not cycles (docs/cross-builds.md).
 #pragma once
 
 #include <cstdint>

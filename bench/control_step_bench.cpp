@@ -7,6 +7,7 @@
 #include "control/backstepping_controller.hpp"
 #include "control/dfl_controller.hpp"
 #include "control/iol_controller.hpp"
+#include "math/fixed/q31_32.hpp"
 #include "plant/plant.hpp"
 #include "scenario/scenario_parser.hpp"
 #include "sim/controller_factory.hpp"
@@ -46,6 +47,11 @@ BENCHMARK_TEMPLATE(BM_ControlStep, double, control::BacksteppingController<doubl
     ->Name("step/backstepping/double");
 BENCHMARK_TEMPLATE(BM_ControlStep, float, control::BacksteppingController<float>, control::BacksteppingGains<float>)
     ->Name("step/backstepping/float");
+using Q = math::fixed::Q31_32;
+BENCHMARK_TEMPLATE(BM_ControlStep, Q, control::IolController<Q>, control::IolGains<Q>)->Name("step/iol/fixed");
+BENCHMARK_TEMPLATE(BM_ControlStep, Q, control::DflController<Q>, control::DflGains<Q>)->Name("step/dfl/fixed");
+BENCHMARK_TEMPLATE(BM_ControlStep, Q, control::BacksteppingController<Q>, control::BacksteppingGains<Q>)
+    ->Name("step/backstepping/fixed");
 
 void BM_PlantRk4Step(benchmark::State& st) {
   const sim::Plant plant(model::VehicleParams<double>{}, 100.0, sim::TerrainMap{});

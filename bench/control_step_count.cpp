@@ -1,6 +1,6 @@
 // Runs N control steps of one controller; bench/run-bench runs it under callgrind for two N and divides
 // the difference of the instruction counts by the difference of N (instructions per step, set-up excluded).
-//   control_step_count iol|dfl|backstepping double|float N
+//   control_step_count iol|dfl|backstepping double|float|fixed N
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -8,6 +8,7 @@
 #include "control/backstepping_controller.hpp"
 #include "control/dfl_controller.hpp"
 #include "control/iol_controller.hpp"
+#include "math/fixed/q31_32.hpp"
 #include "trajectory/polynomial_trajectory.hpp"
 
 namespace {
@@ -31,8 +32,9 @@ double run(long n) {
 
 int main(int argc, char** argv) {
   using namespace skid::control;
+  using Q = skid::math::fixed::Q31_32;
   if (argc != 4) {
-    std::fprintf(stderr, "usage: control_step_count iol|dfl|backstepping double|float N\n");
+    std::fprintf(stderr, "usage: control_step_count iol|dfl|backstepping double|float|fixed N\n");
     return 2;
   }
   const std::string c = argv[1], s = argv[2];
@@ -44,6 +46,9 @@ int main(int argc, char** argv) {
   else if (c == "dfl" && s == "float") r = run<float, DflController<float>, DflGains<float>>(n);
   else if (c == "backstepping" && s == "double") r = run<double, BacksteppingController<double>, BacksteppingGains<double>>(n);
   else if (c == "backstepping" && s == "float") r = run<float, BacksteppingController<float>, BacksteppingGains<float>>(n);
+  else if (c == "iol" && s == "fixed") r = run<Q, IolController<Q>, IolGains<Q>>(n);
+  else if (c == "dfl" && s == "fixed") r = run<Q, DflController<Q>, DflGains<Q>>(n);
+  else if (c == "backstepping" && s == "fixed") r = run<Q, BacksteppingController<Q>, BacksteppingGains<Q>>(n);
   else {
     std::fprintf(stderr, "control_step_count: unknown controller or scalar\n");
     return 2;

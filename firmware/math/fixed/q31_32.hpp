@@ -1,8 +1,8 @@
 // Q31.32 fixed point: a signed 64-bit integer holding value * 2^32 (31 integer bits, 32 fractional bits),
 // the scalar of the portable core on microcontrollers without a floating-point unit. The format comes
-// from the range analysis of docs/fixed-point.md: the controllers' intermediates need about 2^-20 of
-// resolution on positions and up to ~1e6 of range inside the operating envelope (more in the paper's
-// transients), a dynamic range that no 32-bit format offers.
+// from the range analysis of docs/fixed-point.md: inside the operating envelope the laws' intermediates
+// reach 5e7 (the IOL demand is bounded by 1e9), while their sensitivity to the inputs (up to 2.3e6 N per
+// m/s) asks for a resolution near 2^-32: a dynamic range of 2^62 that no 32-bit format offers.
 //
 // Arithmetic.
 // - Range [-(2^63 - 1), 2^63 - 1] / 2^32, symmetric (negation and abs never overflow); resolution

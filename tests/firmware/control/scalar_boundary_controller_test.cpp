@@ -140,3 +140,19 @@ TEST(ScalarBoundaryController, SaturationsInsideAndAtTheBoundaryAreReported) {
   CHECK(adapter.step(in.ref, in.x, 0.002).status == ControlStatus::kOk);
   CHECK(adapter.inner_events().saturations > after_inside);
 }
+
+TEST(ScalarBoundaryController, FloatControllersCrossTheSameBoundary) {
+  // The adapter is not specific to fixed point: a float IOL behind it is the float IOL run on its own.
+  const auto cm = model_double().cast<float>();
+  const auto g = paper_iol_gains().cast<float>();
+  control::IolController<float> inner(cm, g), alone(cm, g);
+  ScalarBoundaryController<float> adapter(inner);
+  for (int k = 0; k < 200; ++k) {
+    const Inputs in = inputs_at(k);
+    const ControlOutput<double> a = adapter.step(in.ref, in.x, 0.002);
+    const ControlOutput<float> b = alone.step(adapter.to_inner(in.ref), adapter.to_inner(in.x), 0.002f);
+    CHECK(static_cast<float>(a.u[0]) == b.u[0]);
+    CHECK(static_cast<float>(a.u[1]) == b.u[1]);
+  }
+  LONGS_EQUAL(0, adapter.inner_events().total());
+}

@@ -218,8 +218,9 @@ Q31_32 tanh(Q31_32 x) {
   constexpr std::uint64_t kFlat = std::uint64_t{12} << 32;
   Raw t62 = kOne62;
   if (ax < kFlat) {
-    const Raw e = exp_neg62(2 * ax);  // e^{-2|x|}, Q1.62
-    t62 = ratio62(static_cast<std::uint64_t>(kOne62 - e), static_cast<std::uint64_t>(kOne62 + e));
+    const auto e = static_cast<std::uint64_t>(exp_neg62(2 * ax));  // e^{-2|x|} in (0, 1], Q1.62
+    const auto one = static_cast<std::uint64_t>(kOne62);
+    t62 = ratio62(one - e, one + e);  // 1 + e <= 2^63: unsigned
   }
   const Q31_32 t = from62(t62);
   return x.raw() < 0 ? -t : t;

@@ -103,6 +103,15 @@ trajectory::ReferenceSample<Q> fx(const trajectory::ReferenceSample<double>& r) 
   return {fx(r.p), fx(r.dp), fx(r.ddp), fx(r.dddz)};
 }
 
+/// The accuracy check (about 80 evaluations of the double law per sample, for the sensitivities) runs on
+/// every sample on x86-64 and on every 8th elsewhere (aarch64 runs these tests under qemu-user).
+#if defined(__x86_64__)
+constexpr int kAccuracyEvery = 1;
+#else
+constexpr int kAccuracyEvery = 8;
+#endif
+int g_sample = 0;
+
 using XcD = control::TrackingController<double>::State;
 
 double& input_at(Case& c, XcD& xc, int j) {
@@ -174,6 +183,7 @@ void check_fixed_agrees(const CQ& cq, const CD& cd, const Case& c, const XcD& xc
   const ControlOutput<double> d = cd.evaluate(c.ref, c.x, xc, nullptr);
   const ControlOutput<Q> q = cq.evaluate_counted(fx(c.ref), fx(c.x), fx(xc), nullptr);
   if (q.status == ControlStatus::kSaturated) FAIL("saturation inside the envelope");
+  if (g_sample++ % kAccuracyEvery != 0) return;
   const Eigen::Vector2d du_in = input_rounding_effect(cd, c, xc);
   for (int j = 0; j < 2; ++j) {
     const double tol = 4 * du_in[j] + internal + 1e-9 * std::fabs(d.u[j]) + 1e-6;

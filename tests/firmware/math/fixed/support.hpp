@@ -19,12 +19,13 @@ inline long double lsb_error(Q q, long double ref) {
   return std::fabs(static_cast<long double>(q.raw()) - std::ldexp(ref, 32));
 }
 
-/// Where long double has fewer than 64 mantissa bits or is emulated (aarch64: IEEE quad in software, under
-/// qemu), the dense grids are thinned by this factor; the extremes are always covered.
+/// Where long double is not the x87 format (aarch64: IEEE quad in software, and these tests run under
+/// qemu-user), the dense grids and the random samples are thinned by this factor; the extremes are always
+/// covered.
 #if LDBL_MANT_DIG == 64
 inline constexpr int kGridThinning = 1;
 #else
-inline constexpr int kGridThinning = 16;
+inline constexpr int kGridThinning = 64;
 #endif
 
 /// xorshift64*: reproducible raw words.

@@ -1,7 +1,6 @@
 // The event sinks: a scope makes an instance's counters active and restores the previous sink; nested
-// scopes and scopes in different threads never mix their counts.
+// scopes never mix their counts (threads: events_thread_test.cpp).
 #include <cstdint>
-#include <thread>
 
 #include "math/fixed/q31_32.hpp"
 #include "support.hpp"
@@ -42,19 +41,6 @@ TEST(FixedEvents, ScopesNestAndRestoreTheirPredecessor) {
   LONGS_EQUAL(1, inner.divisions_by_zero);
   LONGS_EQUAL(before.saturations + 4, skid::math::fixed::unscoped_events().saturations);
   LONGS_EQUAL(4, inner.total());
-}
-
-TEST(FixedEvents, ThreadsKeepTheirOwnActiveSink) {
-  ArithmeticEvents a, b;
-  auto work = [](ArithmeticEvents* sink, int n) {
-    ArithmeticScope<Q> scope(*sink);
-    for (int k = 0; k < 1000; ++k) saturate(n);
-  };
-  std::thread ta(work, &a, 1), tb(work, &b, 3);
-  ta.join();
-  tb.join();
-  LONGS_EQUAL(1000, a.saturations);
-  LONGS_EQUAL(3000, b.saturations);
 }
 
 TEST(FixedEvents, FloatingPointScopesAreEmpty) {

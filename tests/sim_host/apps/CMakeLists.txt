@@ -15,10 +15,11 @@ skid_add_vcan_test(hil_realtime_completes IFACE vcan_hil_rt TIMEOUT 300
 
 # The reference tables of the configuration docs are generated from the parameter tables: the committed docs must
 # match (regenerate: skid-sim config-doc --write docs/scenario-format.md docs/robot-config.md), and the check fails
-# on a changed table.
+# on a changed table. A target name as COMMAND runs under the cross-compiling emulator; the script is given it.
 add_test(NAME config_docs_match_the_tables
-         COMMAND $<TARGET_FILE:skid-sim> config-doc --check ${PROJECT_SOURCE_DIR}/docs/scenario-format.md
+         COMMAND skid-sim config-doc --check ${PROJECT_SOURCE_DIR}/docs/scenario-format.md
                  ${PROJECT_SOURCE_DIR}/docs/robot-config.md)
 add_test(NAME config_doc_check_detects_a_stale_doc
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/config_doc_test.sh $<TARGET_FILE:skid-sim> ${PROJECT_SOURCE_DIR}/docs/robot-config.md)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/config_doc_test.sh ${PROJECT_SOURCE_DIR}/docs/robot-config.md
+                 ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:skid-sim>)
 set_tests_properties(config_docs_match_the_tables config_doc_check_detects_a_stale_doc PROPERTIES LABELS "docs")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tools/check-layers on hand-made trees: a clean tree passes; an include of a higher layer, of an undeclared
-# folder and an allocating standard header each fail with the file and line named.
+# folder, of a HAL implementation and an allocating standard header each fail with the file and line named.
 #   check_layers_test.sh PYTHON CHECK_LAYERS
 set -euo pipefail
 py=$1 check=$2
@@ -27,6 +27,8 @@ cp -r "$tmp/ok" "$tmp/side"; printf '\n#include "canopen/p.hpp"\n' >>"$tmp/side/
 expect_fail "$tmp/side" "control/k.hpp:4: layer 'control' includes \"canopen/p.hpp\""
 cp -r "$tmp/ok" "$tmp/hal"; printf '#include "hal/clock.hpp"\n' >>"$tmp/hal/control/k.hpp"
 expect_fail "$tmp/hal" "control/k.hpp:3: layer 'control' includes \"hal/clock.hpp\""
+cp -r "$tmp/ok" "$tmp/halimpl"; printf '#include "hal/linux/socketcan_bus.hpp"\n' >>"$tmp/halimpl/canopen/p.hpp"
+expect_fail "$tmp/halimpl" "canopen/p.hpp:2: \"hal/linux/socketcan_bus.hpp\" is an implementation of the HAL"
 cp -r "$tmp/ok" "$tmp/heap"; printf '#include <vector>\n' >>"$tmp/heap/math/a.hpp"
 expect_fail "$tmp/heap" "math/a.hpp:2: <vector> is not allowed"
 cp -r "$tmp/ok" "$tmp/undeclared"; mkdir "$tmp/undeclared/sim"; printf '\n' >"$tmp/undeclared/sim/s.hpp"

@@ -6,6 +6,7 @@
 #include "control/backstepping_controller.hpp"
 #include "control/dfl_controller.hpp"
 #include "control/iol_controller.hpp"
+#include "control/scalar_kind.hpp"
 #include "control/tracking_controller.hpp"
 
 namespace skid::control {
@@ -13,6 +14,7 @@ namespace skid::control {
 template <class S>
 struct ControllersConfig {
   ControllerKind active = ControllerKind::kIol;  ///< the controller skid-fw runs (its --controller overrides it)
+  ScalarKind scalar = ScalarKind::kDouble;       ///< the arithmetic the controller computes in
   IolGains<S> iol{};
   DflGains<S> dfl{};
   BacksteppingGains<S> backstepping{};
@@ -24,7 +26,7 @@ struct ControllersConfig {
 
   template <class T>
   ControllersConfig<T> cast() const {
-    return {active, iol.template cast<T>(), dfl.template cast<T>(), backstepping.template cast<T>()};
+    return {active, scalar, iol.template cast<T>(), dfl.template cast<T>(), backstepping.template cast<T>()};
   }
 };
 
@@ -32,6 +34,10 @@ template <class S>
 inline constexpr config::Param kControllersParams[] = {
     config::choice<&ControllersConfig<S>::active>("active", kControllerNames,
                                                   "the controller the firmware runs (skid-fw --controller overrides it)"),
+    config::choice<&ControllersConfig<S>::scalar>(
+        "scalar", kScalarNames,
+        "the controller's arithmetic: double, float, or the Q31.32 fixed point of FPU-less targets "
+        "(docs/fixed-point.md); the plant, the bus codecs and the node stay in double"),
     // The sections are named as the controllers are (kControllerNames).
     config::section<&ControllersConfig<S>::iol>(kControllerNames[static_cast<int>(ControllerKind::kIol)],
                                                 "the proposed controller, (15) and (20)-(25) with (42)"),

@@ -19,7 +19,7 @@
 namespace skid::control {
 
 template <class S>
-class ScalarBoundaryController final : public TrackingController<double> {
+class ScalarBoundaryController : public TrackingController<double> {
  public:
   using typename TrackingController<double>::State;
   using InnerState = typename TrackingController<S>::State;

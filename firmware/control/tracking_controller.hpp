@@ -33,6 +33,8 @@ enum class ControlStatus : std::uint8_t {
   kSaturated,         ///< fixed point: the arithmetic of this evaluation saturated (or divided by zero); u is
                       ///< the saturated result. Takes precedence over kVelocityFloor, not over the two above.
 };
+/// Number of ControlStatus values (for tallies indexed by the status).
+inline constexpr int kControlStatusCount = static_cast<int>(ControlStatus::kSaturated) + 1;
 
 const char* to_string(ControlStatus s);
 
@@ -67,6 +69,7 @@ bool parse_controller_kind(const char* name, ControllerKind& kind);
 template <class S>
 class TrackingController {
  public:
+  using Scalar = S;
   using State = ControllerStateVector<S>;
 
   virtual ~TrackingController() = default;

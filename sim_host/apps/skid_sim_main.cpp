@@ -4,9 +4,13 @@
 //   skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]
 //   skid-sim robot-config SCENARIO_FILE [--out FILE]   the scenario's robot file (for skid-fw), to stdout without --out
 //   skid-sim config-doc --check|--write MARKDOWN...    the docs' reference tables from the parameter tables
+//   skid-sim scalars [SCENARIO_FILE...] [--mode paper|firmware|both] [--out FILE]
+//                                                      the controllers in double, float and fixed point side by side
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <functional>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +26,7 @@
 #include "apps/config_doc.hpp"
 #include "apps/paper_tables.hpp"
 #include "apps/run_outputs.hpp"
+#include "apps/scalar_comparison.hpp"
 #include "config_file/robot_file.hpp"
 #include "scenario/scenario_parser.hpp"
 
@@ -40,7 +45,8 @@ constexpr const char* kUsage =
     "                             [--out DIR] [--plot]\n"
     "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
     "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n"
-    "  skid-sim config-doc --check|--write MARKDOWN...\n";
+    "  skid-sim config-doc --check|--write MARKDOWN...\n"
+    "  skid-sim scalars [SCENARIO_FILE...] [--mode paper|firmware|both] [--out FILE]\n";
 
 int usage_error(const std::string& msg) {
   std::fprintf(stderr, "skid-sim: %s\n%s", msg.c_str(), kUsage);
@@ -145,6 +151,34 @@ int cmd_run(int argc, char** argv) {
   return rc;
 }
 
+/// Calls job(i) for i in [0, n) on up to two threads; the first exception's text, or "" when all succeeded.
+std::string run_parallel(std::size_t n, const std::function<void(std::size_t)>& job) {
+  std::size_t next = 0;
+  std::mutex m;
+  std::string error;
+  auto worker = [&] {
+    for (;;) {
+      std::size_t i;
+      {
+        std::lock_guard<std::mutex> lock(m);
+        if (next >= n || !error.empty()) return;
+        i = next++;
+      }
+      try {
+        job(i);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(m);
+        if (error.empty()) error = e.what();
+      }
+    }
+  };
+  const unsigned n_threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (unsigned i = 0; i < n_threads; ++i) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  return error;
+}
+
 int cmd_paper(int argc, char** argv) {
   std::string scen_dir = SKID_SOURCE_DIR "/scenarios", out = "out/paper";
   bool plots = true, sweep = true;
@@ -178,31 +212,12 @@ int cmd_paper(int argc, char** argv) {
   for (const auto& sc : scenarios)
     for (ControllerKind k : {ControllerKind::kDfl, ControllerKind::kBackstepping, ControllerKind::kIol})
       jobs.push_back({&sc, k, {}, {}, {}});
-  std::size_t next = 0;
-  std::mutex m;
-  std::string thread_error;
-  auto worker = [&] {
-    for (;;) {
-      Job* j;
-      {
-        std::lock_guard<std::mutex> lock(m);
-        if (next >= jobs.size() || !thread_error.empty()) return;
-        j = &jobs[next++];
-      }
-      try {
-        j->paper = skid::sim::run_one(*j->sc, j->kind, Mode::kPaper, out);
-        j->firmware = skid::sim::run_one(*j->sc, j->kind, Mode::kFirmware, out);
-        if (sweep) j->sweep = skid::sim::lowest_stable_rate(*j->sc, j->kind);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(m);
-        thread_error = e.what();
-      }
-    }
-  };
-  const unsigned n_threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (unsigned i = 0; i < n_threads; ++i) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  const std::string thread_error = run_parallel(jobs.size(), [&](std::size_t i) {
+    Job* j = &jobs[i];
+    j->paper = skid::sim::run_one(*j->sc, j->kind, Mode::kPaper, out);
+    j->firmware = skid::sim::run_one(*j->sc, j->kind, Mode::kFirmware, out);
+    if (sweep) j->sweep = skid::sim::lowest_stable_rate(*j->sc, j->kind);
+  });
   if (!thread_error.empty()) {
     std::fprintf(stderr, "skid-sim: %s\n", thread_error.c_str());
     return 1;
@@ -225,6 +240,67 @@ int cmd_paper(int argc, char** argv) {
     std::vector<std::string> stems;
     for (auto& j : jobs) stems.push_back(j.paper.control_csv.substr(0, j.paper.control_csv.size() - 12));
     if (run_plot(out, stems, "paper") != 0) return 1;
+  }
+  return 0;
+}
+
+int cmd_scalars(int argc, char** argv) {
+  std::vector<std::string> files;
+  std::string mode = "both", out;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--mode") mode = option_value(argc, argv, i, "--mode");
+    else if (a == "--out") out = option_value(argc, argv, i, "--out");
+    else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
+    else files.push_back(a);
+  }
+  std::vector<Mode> modes;
+  if (mode == "paper" || mode == "both") modes.push_back(Mode::kPaper);
+  if (mode == "firmware" || mode == "both") modes.push_back(Mode::kFirmware);
+  if (modes.empty()) return usage_error("--mode must be paper, firmware or both (got '" + mode + "')");
+  if (files.empty()) {  // every scenario of the repository
+    for (const auto& e : std::filesystem::directory_iterator(SKID_SOURCE_DIR "/scenarios"))
+      if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+  }
+  std::vector<skid::sim::Scenario> scenarios;
+  try {
+    for (const auto& f : files) scenarios.push_back(skid::sim::load_scenario(f));
+  } catch (const skid::sim::ScenarioError& e) {
+    std::fprintf(stderr, "skid-sim: %s\n", e.what());
+    return 2;
+  }
+  struct Job {
+    const skid::sim::Scenario* sc;
+    ControllerKind kind;
+    Mode mode;
+    skid::sim::ScalarComparison result;
+  };
+  std::vector<Job> jobs;
+  for (Mode m : modes)
+    for (const auto& sc : scenarios)
+      for (ControllerKind k : {ControllerKind::kIol, ControllerKind::kDfl, ControllerKind::kBackstepping})
+        jobs.push_back({&sc, k, m, {}});
+  const std::string error = run_parallel(jobs.size(), [&](std::size_t i) {
+    jobs[i].result = skid::sim::compare_scalars(*jobs[i].sc, jobs[i].kind, jobs[i].mode);
+  });
+  if (!error.empty()) {
+    std::fprintf(stderr, "skid-sim: %s\n", error.c_str());
+    return 1;
+  }
+  std::vector<skid::sim::ScalarComparison> rows;
+  for (auto& j : jobs) rows.push_back(j.result);
+  const std::string md = skid::sim::scalar_report_markdown(rows);
+  std::printf("%s", md.c_str());
+  if (!out.empty()) {
+    std::ofstream f(out);
+    f << md;
+    f.close();
+    if (!f) {
+      std::fprintf(stderr, "skid-sim: cannot write %s\n", out.c_str());
+      return 1;
+    }
+    std::printf("\nreport: %s\n", out.c_str());
   }
   return 0;
 }
@@ -332,6 +408,7 @@ int main(int argc, char** argv) {
     if (cmd == "paper") return cmd_paper(argc - 2, argv + 2);
     if (cmd == "robot-config") return cmd_robot_config(argc - 2, argv + 2);
     if (cmd == "config-doc") return cmd_config_doc(argc - 2, argv + 2);
+    if (cmd == "scalars") return cmd_scalars(argc - 2, argv + 2);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::printf("%s", kUsage);
       return 0;

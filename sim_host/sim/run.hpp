@@ -50,7 +50,7 @@ struct RunResult {
   double rms_window_covered_s = 0;
   double peak_abs_F1_n = 0;
   double peak_abs_F2_nm = 0;
-  std::uint64_t status_counts[4] = {0, 0, 0, 0};  ///< by control::ControlStatus
+  std::uint64_t status_counts[control::kControlStatusCount] = {};  ///< by control::ControlStatus
 };
 
 /// Runs with the given controller (already constructed from the scenario's gains).

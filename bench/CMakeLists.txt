@@ -11,3 +11,8 @@ target_link_libraries(control_step_count PRIVATE skid_core skid_warnings)
 add_executable(hil_lockstep_bench hil_lockstep_bench.cpp)
 target_compile_definitions(hil_lockstep_bench PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(hil_lockstep_bench PRIVATE skid_sim skid_emu skid_inmemory_bus skid_hal_lockstep skid_warnings)
+
+# Firmware mode's plant integrators: truth error against RK4 at 1e-5 s, steps per period, throughput per core.
+add_executable(plant_integrator_bench plant_integrator_bench.cpp)
+target_compile_definitions(plant_integrator_bench PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(plant_integrator_bench PRIVATE skid_sim skid_emu skid_inmemory_bus skid_hal_lockstep skid_warnings)

@@ -15,10 +15,9 @@ namespace skid::emu {
 RobotEmulator::RobotEmulator(const sim::Scenario& sc, const canopen::RobotBusLayout& layout, std::uint32_t period_us)
     : sc_(sc),
       layout_(layout),
-      plant_(sc.robot.vehicle, sc.plant.beta, sc.terrain),
-      robot_(plant_, sim::RobotPlantConfig{sc.timing.substep_s, sc.robot.motor}, sc.initial_state),
+      plant_(sc.plant.vehicle, sc.plant.beta, sc.terrain),
+      robot_(plant_, sim::robot_plant_config(sc), sc.initial_state),
       period_s_(static_cast<double>(period_us) * 1e-6),
-      substeps_(static_cast<int>(std::llround(period_s_ / sc.timing.substep_s))),
       cycles_(static_cast<std::uint64_t>(std::llround(sc.robot.duration_s / period_s_))),
       log_every_(static_cast<std::uint64_t>(std::max<long long>(1, std::llround(sc.robot.output.log_period_s / period_s_)))),
       acc_(sc.metrics.rms_window_s[0], sc.metrics.rms_window_s[1]) {
@@ -99,9 +98,7 @@ void RobotEmulator::on_sync(const canopen::SyncMessage& sync, canopen::FrameSink
     for (int w = 0; w < canopen::kWheelCount; ++w) targets.nm[w] = drive_[w]->torque_target_nm();
     robot_.set_torque_targets(targets);
     const double t_prev = static_cast<double>(k_) * period_s_;
-    const double h = sc_.timing.substep_s;
-    const bool ok = robot_.advance(substeps_, [&](double dt, const sim::State& x) {
-      (void)x;
+    const bool ok = robot_.advance_period(period_s_, [&](double dt, double h, const sim::State& x) {
       const std::array<double, 4> speed = robot_.wheel_speeds_radps();
       for (int w = 0; w < canopen::kWheelCount; ++w) position_rad_[w] += speed[static_cast<std::size_t>(w)] * h;
       return track(t_prev + dt, x);

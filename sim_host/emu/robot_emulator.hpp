@@ -107,7 +107,6 @@ class RobotEmulator {
   const hal::Clock* heartbeat_clock_ = nullptr;
 
   double period_s_;
-  int substeps_;
   std::uint64_t cycles_;
   std::uint64_t log_every_;
   std::uint64_t syncs_ = 0;

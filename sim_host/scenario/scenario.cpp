@@ -12,6 +12,10 @@ bool whole_count(double n) { return !(std::fabs(n - std::round(n)) > 1e-9 * n) &
 
 const char* to_string(Mode m) { return m == Mode::kPaper ? "paper" : "firmware"; }
 
+RobotPlantConfig robot_plant_config(const Scenario& sc) {
+  return {sc.timing.substep_s, sc.robot.motor, sc.plant.integrator, sc.plant.tolerance()};
+}
+
 config::ConfigError Scenario::check() const {
   // The period's fit to the substep first: it implies the robot's rule of a whole number of microseconds for
   // the usual substeps, and names what a scenario must change.

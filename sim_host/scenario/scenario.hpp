@@ -9,7 +9,10 @@
 #include "app/robot_config.hpp"
 #include "config/param_table.hpp"
 #include "control/controller_model.hpp"
+#include "model/vehicle_params.hpp"
 #include "model/vehicle_state.hpp"
+#include "plant/plant_integrator.hpp"
+#include "plant/robot_plant.hpp"
 #include "plant/terrain.hpp"
 
 namespace skid::sim {
@@ -22,15 +25,58 @@ const char* to_string(Mode m);
 /// these keys only, the scenario file all.
 inline constexpr unsigned kRobotScope = 1;
 
+/// The plant's truth where it may differ from the robot's nominal model, and how firmware mode integrates it.
 struct PlantParams {
   double beta = 100.0;  ///< beta of the plant's friction (5)-(7) [s/m]
+  /// Firmware mode's integrator over each control period (paper mode always uses RK4 at timing.substep_s).
+  PlantIntegrator integrator = PlantIntegrator::kRk4;
+  double rel_tol = AdaptiveTolerance{}.rel_tol;               ///< dopri5: relative tolerance
+  std::array<double, 6> abs_tol = AdaptiveTolerance{}.abs_tol;  ///< dopri5: per component, in its unit
+  /// The simulated vehicle's mass, inertia and geometry. Each key defaults to the robot's vehicle.* (the
+  /// controllers' nominal model), so a scenario gives here only what the plant has differently; d0_m (where the
+  /// controlled point z is) is the robot's.
+  model::VehicleParams<double> vehicle{};
 
   static constexpr const config::ParamTable& params();
   config::ConfigError check() const { return config::check_params(*this); }
+
+  AdaptiveTolerance tolerance() const { return {rel_tol, abs_tol}; }
 };
+
+/// plant.vehicle: the entries of model::VehicleParams the plant's dynamics use, defaults written as the robot's.
+inline constexpr config::Param kPlantVehicleParams[] = {
+    config::number<&model::VehicleParams<double>::a_m>("a_m", "m", "> 0", "distance a from G to the front axle")
+        .with_default_text("vehicle.a_m"),
+    config::number<&model::VehicleParams<double>::b_m>("b_m", "m", "> 0", "distance b from G to the rear axle")
+        .with_default_text("vehicle.b_m"),
+    config::number<&model::VehicleParams<double>::tau_m>("tau_m", "m", "> 0", "half track width tau")
+        .with_default_text("vehicle.tau_m"),
+    config::number<&model::VehicleParams<double>::wheel_radius_m>("wheel_radius_m", "m", "> 0", "wheel radius r")
+        .with_default_text("vehicle.wheel_radius_m"),
+    config::number<&model::VehicleParams<double>::mass_kg>("mass_kg", "kg", "> 0", "mass m")
+        .with_default_text("vehicle.mass_kg"),
+    config::number<&model::VehicleParams<double>::inertia_kgm2>("inertia_kgm2", "kg m^2", "> 0",
+                                                               "moment of inertia J about G")
+        .with_default_text("vehicle.inertia_kgm2"),
+    config::number<&model::VehicleParams<double>::gravity_mps2>("gravity_mps2", "m/s^2", "> 0",
+                                                               "gravitational acceleration g")
+        .with_default_text("vehicle.gravity_mps2"),
+};
+inline constexpr config::ParamTable kPlantVehicleTable{kPlantVehicleParams};
 
 inline constexpr config::Param kPlantParams[] = {
     config::number<&PlantParams::beta>("beta", "s/m", "> 0", "beta of the plant's friction (5)-(7)"),
+    config::choice<&PlantParams::integrator>(
+        "integrator", kPlantIntegratorNames,
+        "firmware mode's plant integration over each control period: RK4 at timing.substep_s, or adaptive "
+        "Dormand-Prince 5(4) (docs/plant-integration.md); paper mode always uses RK4"),
+    config::number<&PlantParams::rel_tol>("rel_tol", "", "[1e-12, 1e-2]", "dopri5: relative error tolerance")
+        .only_with("integrator", PlantIntegrator::kDopri5),
+    config::list<&PlantParams::abs_tol>("abs_tol", "m, m, rad, m/s, m/s, rad/s", "> 0",
+                                        "dopri5: absolute error tolerance of X, Y, theta, vx, vy, omega", 6, 6)
+        .only_with("integrator", PlantIntegrator::kDopri5),
+    config::section<&PlantParams::vehicle>("vehicle", "the simulated vehicle where it differs from vehicle.*",
+                                           kPlantVehicleTable),
 };
 inline constexpr config::ParamTable kPlantTable{kPlantParams};
 constexpr const config::ParamTable& PlantParams::params() { return kPlantTable; }
@@ -43,7 +89,8 @@ struct PlantTiming {
 };
 
 inline constexpr config::Param kPlantTimingParams[] = {
-    config::number<&PlantTiming::substep_s>("substep_s", "s", "[1e-6, 1e-2]", "plant RK4 step")
+    config::number<&PlantTiming::substep_s>("substep_s", "s", "[1e-6, 1e-2]",
+                                            "plant RK4 step (paper mode; firmware mode with plant.integrator: rk4)")
         .with_rule("such that 1 / timing.rate_hz and output.log_period_s are whole multiples of it"),
 };
 inline constexpr config::ParamTable kPlantTimingTable{kPlantTimingParams};
@@ -120,7 +167,7 @@ inline constexpr config::Param kScenarioParams[] = {
     config::text<&Scenario::robot_file>(
         "robot", "a robot file whose keys the scenario includes (relative to the scenario file)", false),
     config::text<&Scenario::description>("description", "free text", false),
-    config::section<&Scenario::plant>("plant", "the simulated vehicle's friction"),
+    config::section<&Scenario::plant>("plant", "the simulated vehicle: friction, integration, true mass and geometry"),
     config::section<&Scenario::timing>("timing", "the plant's integration step"),
     config::section<&Scenario::terrain>("terrain", "friction under the vehicle: mu(X, Y), f_r(X, Y)"),
     config::section<&Scenario::initial_state>("initial_state", "the plant's state at t = 0", kInitialStateTable)
@@ -130,5 +177,8 @@ inline constexpr config::Param kScenarioParams[] = {
 };
 inline constexpr config::ParamTable kScenarioTable{kScenarioParams};
 constexpr const config::ParamTable& Scenario::params() { return kScenarioTable; }
+
+/// Firmware mode's robot plant of the scenario: the substep, the motors, plant.integrator and its tolerance.
+RobotPlantConfig robot_plant_config(const Scenario& sc);
 
 }  // namespace skid::sim

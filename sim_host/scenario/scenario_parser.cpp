@@ -13,6 +13,14 @@ std::string directory_of(const std::string& path) {
   return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
 }
 
+/// Every plant.vehicle key the files do not give is the robot's vehicle.* (and d0_m always is).
+void plant_vehicle_defaults(Scenario& sc, const config_file::KeyLocations& where) {
+  const model::VehicleParams<double> given = sc.plant.vehicle;
+  sc.plant.vehicle = sc.robot.vehicle;
+  for (const config::Param& p : kPlantVehicleTable)
+    if (where.count(std::string("plant.vehicle.") + p.key) != 0) p.set(&sc.plant.vehicle, 0, p.get(&given, 0));
+}
+
 Scenario read_scenario(const YAML::Node& root, const std::string& file) {
   std::vector<YamlSource> sources{{root, file, ~0u}};
   if (root.IsMap() && root["robot"].IsDefined() && !root["robot"].IsNull()) {
@@ -28,6 +36,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file) {
   const config_file::KeyLocations where = config_file::read_params(Scenario::params(), &sc, sources);
   config_file::apply_robot_defaults(sc.robot, where);
   if (where.count("metrics.rms_window_s") == 0) sc.metrics.rms_window_s = {0.0, sc.robot.duration_s};
+  plant_vehicle_defaults(sc, where);
   config_file::raise_if_failed(sc.check(), Scenario::params(), &sc, where, file);
   config_file::check_trajectory_builds(sc.robot, where, file);
   return sc;

@@ -79,7 +79,7 @@ RunResult run_paper(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
   RunResult result;
   RunBookkeeping book(sc, result);
   const model::VehicleParams<double>& vehicle = sc.robot.vehicle;
-  const Plant plant(vehicle, sc.plant.beta, sc.terrain);
+  const Plant plant(sc.plant.vehicle, sc.plant.beta, sc.terrain);  // the truth; `vehicle` is the nominal model
   trajectory::AnyTrajectory<double> traj;
   if (!init_trajectory(traj, sc, result)) return result;
   const auto& ref_of = traj.get();

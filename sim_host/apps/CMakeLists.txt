@@ -5,7 +5,7 @@ target_link_libraries(skid_apps_common PUBLIC skid_io skid_sim PRIVATE skid_warn
 find_package(Threads REQUIRED)
 add_executable(skid-sim skid_sim_main.cpp)
 target_compile_definitions(skid-sim PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(skid-sim PRIVATE skid_apps_common Threads::Threads skid_warnings)
+target_link_libraries(skid-sim PRIVATE skid_apps_common skid_sweep Threads::Threads skid_warnings)
 
 # Host generator of the MPS2 images' replay data (firmware/boards/mps2 builds it in a nested host build).
 add_executable(skid-replay-recorder replay_recorder.cpp)

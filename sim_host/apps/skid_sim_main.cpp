@@ -4,9 +4,12 @@
 //   skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]
 //   skid-sim robot-config SCENARIO_FILE [--out FILE]   the scenario's robot file (for skid-fw), to stdout without --out
 //   skid-sim config-doc --check|--write MARKDOWN...    the docs' reference tables from the parameter tables
+//   skid-sim sweep SCENARIO_FILE --vary KEY=LO:HI ... --runs N --seed S ...  Monte Carlo over the plant (docs/sweeps.md)
+//   skid-sim merge OUT_DIR SHARD_CSV...                the report of a sharded sweep
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +27,7 @@
 #include "apps/run_outputs.hpp"
 #include "config_file/robot_file.hpp"
 #include "scenario/scenario_parser.hpp"
+#include "sweep/sweep.hpp"
 
 #ifndef SKID_SOURCE_DIR
 #define SKID_SOURCE_DIR "."
@@ -40,7 +44,11 @@ constexpr const char* kUsage =
     "                             [--out DIR] [--plot]\n"
     "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
     "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n"
-    "  skid-sim config-doc --check|--write MARKDOWN...\n";
+    "  skid-sim config-doc --check|--write MARKDOWN...\n"
+    "  skid-sim sweep SCENARIO_FILE --vary KEY=LO:HI|KEY=+-P% ... --runs N --seed S\n"
+    "                 [--controller iol|dfl|backstepping|all|C1,C2] [--mode firmware|paper] [--threads T]\n"
+    "                 [--shard K/N | --run I] [--out DIR] [--plot] [--quiet]\n"
+    "  skid-sim merge OUT_DIR SHARD_CSV... [--plot]\n";
 
 int usage_error(const std::string& msg) {
   std::fprintf(stderr, "skid-sim: %s\n%s", msg.c_str(), kUsage);
@@ -322,6 +330,175 @@ int cmd_config_doc(int argc, char** argv) {
   return rc;
 }
 
+/// Parses a whole number of at most `max`; false if text is not one.
+bool parse_count(const std::string& text, std::uint64_t max, std::uint64_t& v) {
+  if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos) return false;
+  v = std::stoull(text);
+  return v <= max;
+}
+
+/// Writes sweep.csv and summary.csv of rows into dir, prints the summary; plots if asked.
+int write_sweep_report(const std::string& dir, const skid::sim::SweepMeta& meta, const std::vector<skid::sim::SweepRow>& rows,
+                       bool plot) {
+  if (!make_output_dir(dir)) return 1;
+  const std::string csv = dir + "/sweep.csv", summary = dir + "/summary.csv";
+  // The summary from the rows as written, so that a merge of shard CSVs reproduces it to the byte.
+  const std::string csv_text = skid::sim::sweep_csv(meta, rows);
+  skid::sim::SweepMeta written_meta;
+  std::vector<skid::sim::SweepRow> written;
+  const std::string err = skid::sim::parse_sweep_csv(csv_text, written_meta, written);
+  if (!err.empty()) throw std::logic_error("sweep CSV does not read back: " + err);
+  const std::string summary_text = skid::sim::sweep_summary_csv(written);
+  if (!write_file(csv, csv_text) || !write_file(summary, summary_text)) {
+    std::fprintf(stderr, "skid-sim: cannot write %s: %s\n", dir.c_str(), std::strerror(errno));
+    return 1;
+  }
+  std::printf("%s\nrows: %s\nsummary: %s\n", summary_text.c_str(), csv.c_str(), summary.c_str());
+  if (plot) {
+    std::fflush(stdout);
+    const std::string cmd = "/usr/bin/python3 '" SKID_SOURCE_DIR "/scripts/plot_sweep.py' '" + csv + "' '" + dir + "/sweep_rms.png'";
+    if (std::system(cmd.c_str()) != 0) {
+      std::fprintf(stderr, "skid-sim: plotting failed (%s)\n", cmd.c_str());
+      return 1;
+    }
+  }
+  return 0;
+}
+
+int cmd_sweep(int argc, char** argv) {
+  skid::sim::SweepSpec spec;
+  std::string controller = "all", mode = "firmware", out = "out/sweep";
+  std::vector<std::string> vary;
+  bool have_runs = false, have_seed = false, plot = false;
+  spec.threads = std::max(1u, std::thread::hardware_concurrency());
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* name) { return option_value(argc, argv, i, name); };
+    std::uint64_t n = 0;
+    if (a == "--controller") controller = value("--controller");
+    else if (a == "--mode") mode = value("--mode");
+    else if (a == "--out") out = value("--out");
+    else if (a == "--vary") vary.push_back(value("--vary"));
+    else if (a == "--plot") plot = true;
+    else if (a == "--quiet") spec.progress = false;
+    else if (a == "--runs") {
+      const std::string v = value("--runs");
+      if (!parse_count(v, 1000000000ull, spec.runs) || spec.runs == 0) return usage_error("--runs must be a whole number in [1, 1e9] (got '" + v + "')");
+      have_runs = true;
+    } else if (a == "--seed") {
+      const std::string v = value("--seed");
+      if (!parse_count(v, UINT64_MAX, spec.seed)) return usage_error("--seed must be a whole number in [0, 2^64) (got '" + v + "')");
+      have_seed = true;
+    } else if (a == "--threads") {
+      const std::string v = value("--threads");
+      if (!parse_count(v, 1024, n) || n == 0) return usage_error("--threads must be a whole number in [1, 1024] (got '" + v + "')");
+      spec.threads = static_cast<unsigned>(n);
+    } else if (a == "--run") {
+      const std::string v = value("--run");
+      if (!parse_count(v, 1000000000ull, n)) return usage_error("--run must be a run index (got '" + v + "')");
+      spec.only_run = static_cast<long long>(n);
+    } else if (a == "--shard") {
+      const std::string v = value("--shard");
+      const std::size_t slash = v.find('/');
+      std::uint64_t k = 0;
+      if (slash == std::string::npos || !parse_count(v.substr(0, slash), 1000000ull, k) ||
+          !parse_count(v.substr(slash + 1), 1000000ull, n) || n == 0 || k >= n)
+        return usage_error("--shard must be K/N with 0 <= K < N (got '" + v + "')");
+      spec.shard = k;
+      spec.shards = n;
+    } else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
+    else if (spec.scenario_file.empty()) spec.scenario_file = a;
+    else return usage_error("more than one scenario file given");
+  }
+  if (spec.scenario_file.empty()) return usage_error("sweep needs a SCENARIO_FILE");
+  if (!have_runs || !have_seed) return usage_error("sweep needs --runs N and --seed S");
+  if (vary.empty()) return usage_error("sweep needs at least one --vary KEY=LO:HI");
+  if (spec.only_run >= 0 && spec.shards > 1) return usage_error("--run and --shard exclude each other");
+  if (spec.only_run >= 0 && static_cast<std::uint64_t>(spec.only_run) >= spec.runs)
+    return usage_error("--run must be below --runs (got " + std::to_string(spec.only_run) + ")");
+  if (mode != "paper" && mode != "firmware") return usage_error("--mode must be paper or firmware (got '" + mode + "')");
+  spec.mode = mode == "paper" ? Mode::kPaper : Mode::kFirmware;
+  {
+    std::size_t start = 0;
+    const std::string list = controller == "all" ? "iol,dfl,backstepping" : controller;
+    for (;;) {
+      const std::size_t comma = list.find(',', start);
+      const std::string name = list.substr(start, comma - start);
+      ControllerKind k = ControllerKind::kIol;
+      if (!skid::control::parse_controller_kind(name.c_str(), k))
+        return usage_error("--controller must be iol, dfl, backstepping, all or a comma list of them (got '" + controller + "')");
+      spec.controllers.push_back(k);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  skid::sim::Scenario sc;
+  try {
+    sc = skid::sim::load_scenario(spec.scenario_file);
+  } catch (const skid::sim::ScenarioError& e) {
+    std::fprintf(stderr, "skid-sim: %s\n", e.what());
+    return 2;
+  }
+  for (const auto& v : vary) {
+    skid::sim::VaryRange r;
+    const std::string err = skid::sim::parse_vary(v, sc, r);
+    if (!err.empty()) {
+      std::fprintf(stderr, "skid-sim: %s\n", err.c_str());
+      return 2;
+    }
+    spec.ranges.push_back(r);
+  }
+  const std::vector<skid::sim::SweepRow> rows = skid::sim::run_sweep(sc, spec);
+  return write_sweep_report(out, skid::sim::sweep_meta(spec), rows, plot && spec.shards == 1 && spec.only_run < 0);
+}
+
+int cmd_merge(int argc, char** argv) {
+  std::string out;
+  std::vector<std::string> files;
+  bool plot = false;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--plot") plot = true;
+    else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
+    else if (out.empty()) out = a;
+    else files.push_back(a);
+  }
+  if (out.empty() || files.empty()) return usage_error("merge needs OUT_DIR and at least one SHARD_CSV");
+  skid::sim::SweepMeta meta;
+  std::vector<skid::sim::SweepRow> rows;
+  std::vector<std::string> order;
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    std::string text;
+    if (!read_file(files[f], text)) {
+      std::fprintf(stderr, "skid-sim: cannot read %s\n", files[f].c_str());
+      return 2;
+    }
+    skid::sim::SweepMeta m;
+    std::vector<skid::sim::SweepRow> r;
+    const std::string err = skid::sim::parse_sweep_csv(text, m, r);
+    if (!err.empty()) {
+      std::fprintf(stderr, "skid-sim: %s: %s\n", files[f].c_str(), err.c_str());
+      return 2;
+    }
+    if (f == 0) meta = m;
+    else if (m.lines != meta.lines || m.keys != meta.keys) {
+      std::fprintf(stderr, "skid-sim: %s is of another sweep than %s (its header differs)\n", files[f].c_str(), files[0].c_str());
+      return 2;
+    }
+    for (const auto& x : r)
+      if (std::find(order.begin(), order.end(), x.controller) == order.end()) order.push_back(x.controller);
+    rows.insert(rows.end(), r.begin(), r.end());
+  }
+  skid::sim::sort_rows(rows, order);
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    if (rows[i].run == rows[i - 1].run && rows[i].controller == rows[i - 1].controller) {
+      std::fprintf(stderr, "skid-sim: run %llu with %s is in more than one shard CSV\n",
+                   static_cast<unsigned long long>(rows[i].run), rows[i].controller.c_str());
+      return 2;
+    }
+  return write_sweep_report(out, meta, rows, plot);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -332,6 +509,8 @@ int main(int argc, char** argv) {
     if (cmd == "paper") return cmd_paper(argc - 2, argv + 2);
     if (cmd == "robot-config") return cmd_robot_config(argc - 2, argv + 2);
     if (cmd == "config-doc") return cmd_config_doc(argc - 2, argv + 2);
+    if (cmd == "sweep") return cmd_sweep(argc - 2, argv + 2);
+    if (cmd == "merge") return cmd_merge(argc - 2, argv + 2);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::printf("%s", kUsage);
       return 0;

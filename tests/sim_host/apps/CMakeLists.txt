@@ -22,3 +22,8 @@ add_test(NAME config_docs_match_the_tables
 add_test(NAME config_doc_check_detects_a_stale_doc
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/config_doc_test.sh $<TARGET_FILE:skid-sim> ${PROJECT_SOURCE_DIR}/docs/robot-config.md)
 set_tests_properties(config_docs_match_the_tables config_doc_check_detects_a_stale_doc PROPERTIES LABELS "docs")
+
+# A sweep sharded with GNU parallel and merged equals the single-process sweep (docs/sweeps.md).
+add_test(NAME sweep_shards_merge_to_the_single_process_report
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh $<TARGET_FILE:skid-sim> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml)
+set_tests_properties(sweep_shards_merge_to_the_single_process_report PROPERTIES LABELS "sim_host")

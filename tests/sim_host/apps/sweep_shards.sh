@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# A sharded sweep run with GNU parallel (three shards, as a job array would) and merged with skid-sim merge gives
+# the same sweep.csv and summary.csv, byte for byte, as the same sweep in one process; run 4 alone gives row 4.
+#   sweep_shards.sh SKID_SIM SCENARIO
+set -euo pipefail
+sim=$1 scenario=$2
+work=$(mktemp -d "${TMPDIR:-/tmp}/sweep_shards.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+# a short copy of the scenario (2 s), so that the test stays quick
+sed 's/^duration_s: .*/duration_s: 2/; s/rms_window_s: \[.*\]/rms_window_s: [0, 2]/' "$scenario" > "$work/short.yaml"
+args=("$work/short.yaml" --controller iol,dfl --vary plant.vehicle.mass_kg=+-20% --vary terrain.mu=0.5:0.9
+      --vary initial_state.theta_rad=0:0.3 --runs 9 --seed 2024 --quiet)
+"$sim" sweep "${args[@]}" --threads 2 --out "$work/single" > /dev/null
+parallel --halt now,fail=1 "$sim" sweep "${args[@]}" --threads 1 --shard {}/3 --out "$work/shard{}" ::: 0 1 2 > /dev/null
+"$sim" merge "$work/merged" "$work/shard2/sweep.csv" "$work/shard0/sweep.csv" "$work/shard1/sweep.csv" > /dev/null
+cmp "$work/single/sweep.csv" "$work/merged/sweep.csv"
+cmp "$work/single/summary.csv" "$work/merged/summary.csv"
+[[ $(grep -c '^[0-9]' "$work/single/sweep.csv") == 18 ]] || { echo "sweep_shards: expected 18 rows"; exit 1; }
+"$sim" sweep "${args[@]}" --run 4 --out "$work/run4" > /dev/null
+diff <(grep '^4,' "$work/single/sweep.csv") <(grep '^4,' "$work/run4/sweep.csv")
+# a shard CSV given twice is refused
+if "$sim" merge "$work/twice" "$work/shard0/sweep.csv" "$work/shard0/sweep.csv" 2> "$work/err.txt"; then
+  echo "sweep_shards: merge accepted a shard twice"; exit 1
+fi
+grep -q "in more than one shard CSV" "$work/err.txt"
+echo "sweep_shards: PASS"

@@ -45,7 +45,7 @@ constexpr const char* kUsage =
     "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
     "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n"
     "  skid-sim config-doc --check|--write MARKDOWN...\n"
-    "  skid-sim sweep SCENARIO_FILE --vary KEY=LO:HI|KEY=+-P% ... --runs N --seed S\n"
+    "  skid-sim sweep SCENARIO_FILE --vary KEY=LO:HI|KEY=+-D|KEY=+-P% ... --runs N --seed S\n"
     "                 [--controller iol|dfl|backstepping|all|C1,C2] [--mode firmware|paper] [--threads T]\n"
     "                 [--shard K/N | --run I] [--out DIR] [--plot] [--quiet]\n"
     "  skid-sim merge OUT_DIR SHARD_CSV... [--plot]\n";

@@ -83,10 +83,20 @@ std::string parse_vary(const std::string& text, const Scenario& sc, VaryRange& o
     if (out.lo > out.hi) std::swap(out.lo, out.hi);
     return "";
   }
+  if (starts_with(range, "+-")) {  // an absolute offset about the scenario's value
+    double d = 0;
+    if (!parse_number(range.substr(2), d) || !(d >= 0))
+      return "--vary " + out.key + ": the offset range +-D needs a number D >= 0 (got '" + range + "')";
+    Scenario copy = sc;
+    const double nominal = config::find_param(copy, out.key.c_str()).get();
+    out.lo = nominal - d;
+    out.hi = nominal + d;
+    return "";
+  }
   const std::size_t colon = range.find(':');
   if (colon == std::string::npos || !parse_number(range.substr(0, colon), out.lo) ||
       !parse_number(range.substr(colon + 1), out.hi))
-    return "--vary " + out.key + ": expected LO:HI or +-P% after '=' (got '" + range + "')";
+    return "--vary " + out.key + ": expected LO:HI, +-D or +-P% after '=' (got '" + range + "')";
   if (!(out.lo <= out.hi)) return "--vary " + out.key + ": LO must be <= HI (got '" + range + "')";
   return "";
 }

@@ -4,7 +4,8 @@
 //   - the keys are those of the plant's truth, the initial state and the terrain (plant.*, initial_state.*,
 //     terrain.*); the controllers' keys (controllers.*, estimates.*, the nominal vehicle.*) are refused: the sweep
 //     varies what the robot meets, not what its controller believes;
-//   - a range is KEY=LO:HI or KEY=+-P% (P percent about the scenario's value); draws are uniform on [LO, HI);
+//   - a range is KEY=LO:HI, KEY=+-D (D about the scenario's value) or KEY=+-P% (P percent about it); draws are
+//     uniform on [LO, HI);
 //   - run i's generator is std::mt19937_64 seeded with splitmix64(seed + splitmix64(i)); the draws are taken in
 //     the order of the --vary options, each u = (next() >> 11) 2^-53 in [0, 1), value = LO + (HI - LO) u;
 //     so run i alone (--run I) or in a shard (index % N == K) gets the values of the full sweep.
@@ -25,7 +26,7 @@ struct VaryRange {
   double lo = 0, hi = 0;
 };
 
-/// Parses KEY=LO:HI or KEY=+-P% against sc (whose value of KEY the relative form is about). Returns "" or why not,
+/// Parses KEY=LO:HI, KEY=+-D or KEY=+-P% against sc (whose value of KEY the offset forms are about). Returns "" or why not,
 /// naming the key.
 std::string parse_vary(const std::string& text, const Scenario& sc, VaryRange& out);
 

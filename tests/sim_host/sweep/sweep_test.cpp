@@ -62,13 +62,17 @@ TEST(Sweep, refuses_the_controllers_keys_naming_them_and_why) {
   CHECK_EQUAL(std::string(""), parse_vary("initial_state.theta_rad=0:0.3", sc, r));
 }
 
-TEST(Sweep, the_relative_range_is_about_the_scenario_value) {
+TEST(Sweep, the_offset_ranges_are_about_the_scenario_value) {
   const Scenario sc = short_scenario();
   VaryRange r;
   CHECK_EQUAL(std::string(""), parse_vary("plant.vehicle.mass_kg=+-20%", sc, r));
   DOUBLES_EQUAL(0.8 * sc.robot.vehicle.mass_kg, r.lo, 1e-12);
   DOUBLES_EQUAL(1.2 * sc.robot.vehicle.mass_kg, r.hi, 1e-12);
   CHECK(parse_vary("plant.vehicle.mass_kg=+-120%", sc, r).find("0 <= P < 100") != std::string::npos);
+  CHECK_EQUAL(std::string(""), parse_vary("initial_state.theta_rad=+-0.5", sc, r));  // paper-poly: theta = 0.17
+  DOUBLES_EQUAL(0.17 - 0.5, r.lo, 1e-15);
+  DOUBLES_EQUAL(0.17 + 0.5, r.hi, 1e-15);
+  CHECK(parse_vary("initial_state.theta_rad=+-x", sc, r).find("+-D needs a number") != std::string::npos);
 }
 
 TEST(Sweep, rows_are_the_same_on_any_thread_count_in_a_shard_and_alone) {

@@ -280,3 +280,18 @@ TEST(ScenarioParser, EveryBoundOfThePlantTablesIsEnforced) {
   }
   CHECK(tested > 20);
 }
+
+TEST(ScenarioParser, ThePlantsVehicleIsTheNominalOneButForTheKeysItGives) {
+  const auto same = skid::sim::parse_scenario(std::string(kBase) + "vehicle: {mass_kg: 120, inertia_kgm2: 11}\n", "t.yaml");
+  DOUBLES_EQUAL(120.0, same.plant.vehicle.mass_kg, 0);
+  DOUBLES_EQUAL(11.0, same.plant.vehicle.inertia_kgm2, 0);
+  DOUBLES_EQUAL(same.robot.vehicle.a_m, same.plant.vehicle.a_m, 0);
+  const auto heavy = skid::sim::parse_scenario(
+      std::string(kBase) + "vehicle: {mass_kg: 120, inertia_kgm2: 11}\nplant: {vehicle: {mass_kg: 140}}\n", "t.yaml");
+  DOUBLES_EQUAL(140.0, heavy.plant.vehicle.mass_kg, 0);
+  DOUBLES_EQUAL(120.0, heavy.robot.vehicle.mass_kg, 0);  // the controllers' nominal mass
+  DOUBLES_EQUAL(11.0, heavy.plant.vehicle.inertia_kgm2, 0);
+  CHECK(error_of("plant: {vehicle: {mass_kg: -1}}\n").find("plant.vehicle.mass_kg") != std::string::npos);
+  CHECK(error_of("plant: {rel_tol: 1e-6}\n").find("plant.rel_tol") != std::string::npos);  // only with dopri5
+  STRCMP_EQUAL("", error_of("plant: {integrator: dopri5, rel_tol: 1e-6, abs_tol: [1, 1, 1, 1, 1, 1]}\n").c_str());
+}

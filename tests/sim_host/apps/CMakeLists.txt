@@ -7,6 +7,13 @@ skid_add_vcan_test(hil_byte_identity IFACE vcan_hil_id TIMEOUT 600
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
           $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml iol,dfl,backstepping 5
   LABELS hil)
+# The same with the adaptive plant integrator (plant.integrator: dopri5): skid-plant uses the same RobotPlant.
+file(READ ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml _poly)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-dopri5/paper-poly.yaml "${_poly}plant: {integrator: dopri5}\n")
+skid_add_vcan_test(hil_byte_identity_dopri5 IFACE vcan_hil_dp TIMEOUT 600
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
+          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-dopri5/paper-poly.yaml iol,dfl 3
+  LABELS hil)
 # Real-time mode over vcan completes and prints its statistics (no timing thresholds).
 skid_add_vcan_test(hil_realtime_completes IFACE vcan_hil_rt TIMEOUT 300
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_realtime.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw> $<TARGET_FILE:skid-plant>

@@ -62,6 +62,16 @@ std::string check_vary_key(const std::string& key, const Scenario& sc) {
   if (ref.size() != 1) return "--vary " + key + ": names " + std::to_string(ref.size()) + " values; give one element, e.g. " + key + "[0]";
   if (ref.param->type != config::ParamType::kNumber && ref.param->type != config::ParamType::kList)
     return "--vary " + key + ": not a number";
+  if (ref.param->when_key != nullptr) {  // an entry that applies only with some value of a sibling choice
+    const std::size_t dot = key.rfind('.', key.find('['));
+    const std::string sibling = key.substr(0, dot + 1) + ref.param->when_key;
+    const config::ParamRef choice = config::find_param(copy, sibling.c_str());
+    const auto value = static_cast<unsigned>(choice ? choice.get() : 0);
+    if (choice && ((ref.param->when_mask >> value) & 1u) == 0)
+      return "--vary " + key + ": not used with " + sibling + ": " +
+             (choice.param->choices != nullptr && value < choice.param->choice_count ? choice.param->choices[value] : "?") +
+             " of this scenario";
+  }
   return "";
 }
 

@@ -60,6 +60,9 @@ TEST(Sweep, refuses_the_controllers_keys_naming_them_and_why) {
   CHECK(parse_vary("terrain.mu=0.9:0.5", sc, r).find("LO must be <= HI") != std::string::npos);
   CHECK(parse_vary("terrain.mu=0.5", sc, r).find("expected LO:HI") != std::string::npos);
   CHECK_EQUAL(std::string(""), parse_vary("initial_state.theta_rad=0:0.3", sc, r));
+  // paper-poly's terrain is a bump: the step's keys do not apply
+  CHECK(parse_vary("terrain.step_x_m=1:2", sc, r).find("not used with terrain.type: bump") != std::string::npos);
+  CHECK_EQUAL(std::string(""), parse_vary("terrain.amplitude_per_m=0:0.2", sc, r));
 }
 
 TEST(Sweep, the_offset_ranges_are_about_the_scenario_value) {

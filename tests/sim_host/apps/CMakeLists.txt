@@ -7,6 +7,13 @@ skid_add_vcan_test(hil_byte_identity IFACE vcan_hil_id TIMEOUT 600
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
           $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml iol,dfl,backstepping 5
   LABELS hil)
+# The same with the adaptive plant integrator (plant.integrator: dopri5): skid-plant uses the same RobotPlant.
+file(READ ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml _poly)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-dopri5/paper-poly.yaml "${_poly}plant: {integrator: dopri5}\n")
+skid_add_vcan_test(hil_byte_identity_dopri5 IFACE vcan_hil_dp TIMEOUT 600
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
+          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-dopri5/paper-poly.yaml iol,dfl 3
+  LABELS hil)
 # Real-time mode over vcan completes and prints its statistics (no timing thresholds).
 skid_add_vcan_test(hil_realtime_completes IFACE vcan_hil_rt TIMEOUT 300
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_realtime.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw> $<TARGET_FILE:skid-plant>
@@ -23,3 +30,8 @@ add_test(NAME config_doc_check_detects_a_stale_doc
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/config_doc_test.sh ${PROJECT_SOURCE_DIR}/docs/robot-config.md
                  ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:skid-sim>)
 set_tests_properties(config_docs_match_the_tables config_doc_check_detects_a_stale_doc PROPERTIES LABELS "docs")
+
+# A sweep sharded with GNU parallel and merged equals the single-process sweep (docs/sweeps.md).
+add_test(NAME sweep_shards_merge_to_the_single_process_report
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh $<TARGET_FILE:skid-sim> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml)
+set_tests_properties(sweep_shards_merge_to_the_single_process_report PROPERTIES LABELS "sim_host")

@@ -29,6 +29,9 @@ config::ConfigError CanConfig::check() const {
 
 config::ConfigError RobotConfig::check() const {
   if (const config::ConfigError e = config::check_params(*this); !e.ok()) return e;
+  if (!(duration_s * timing.rate_hz >= kMinRunPeriods)) return config::rule_violation(params(), "duration_s");
+  if (!(duration_s / output.log_period_s <= kMaxLogRows))
+    return config::rule_violation(OutputConfig::params(), "log_period_s").in_section("output");
   if (trajectory.type == trajectory::TrajectoryKind::kPolynomial &&
       !(trajectory.polynomial.heading_horizon_s >= duration_s))
     return config::rule_violation(trajectory::PolynomialConfig<double>::params(), "heading_horizon_s")

@@ -32,6 +32,8 @@ namespace skid::app {
 
 inline constexpr std::size_t kMissionNameCapacity = 48;    ///< 47 characters and the NUL
 inline constexpr std::size_t kInterfaceNameCapacity = 16;  ///< IFNAMSIZ of Linux, NUL included
+inline constexpr double kMinRunPeriods = 10;               ///< duration_s is at least this many control periods
+inline constexpr double kMaxLogRows = 1e6;                 ///< duration_s / log_period_s at most
 
 /// The bus layout's defaults: the one statement of the default node IDs.
 inline constexpr canopen::RobotBusLayout kDefaultBusLayout{};
@@ -162,14 +164,17 @@ constexpr const config::ParamTable& SupervisorConfig::params() { return kSupervi
 
 inline constexpr config::Param kOutputParams[] = {
     config::number<&OutputConfig::log_period_s>("log_period_s", "s", "[1e-6, 10]",
-                                                "row spacing of the CSV logs (skid-fw's control log, the simulator's)"),
+                                                "row spacing of the CSV logs (skid-fw's control log, the simulator's)")
+        .with_rule("such that duration_s / log_period_s <= 1e6 rows (each CSV file below about 400 MB)"),
 };
 inline constexpr config::ParamTable kOutputTable{kOutputParams};
 constexpr const config::ParamTable& OutputConfig::params() { return kOutputTable; }
 
 inline constexpr config::Param kRobotParams[] = {
     config::text<&RobotConfig::name>("name", "names the run in output file names", true).as_required(),
-    config::number<&RobotConfig::duration_s>("duration_s", "s", "(0, 3600]", "length of the run").as_required(),
+    config::number<&RobotConfig::duration_s>("duration_s", "s", "(0, 3600]", "length of the run")
+        .as_required()
+        .with_rule("at least 10 control periods (10 / timing.rate_hz): a shorter run measures nothing"),
     config::section<&RobotConfig::vehicle>("vehicle", "geometry and inertia (section 2.1; defaults: the ATRV-2)"),
     config::section<&RobotConfig::estimates>("estimates", "the controllers' friction estimates mu_hat, fr_hat, beta_hat"),
     config::section<&RobotConfig::motor>("motor", "the drives' torque envelope (docs/motor-model.md)"),

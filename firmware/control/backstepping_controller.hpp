@@ -90,17 +90,17 @@ struct BacksteppingGains {
 
 template <class S>
 inline constexpr config::Param kBacksteppingParams[] = {
-    config::number<&BacksteppingGains<S>::k1>("k1", "1/s", "> 0", "kx: longitudinal position-error gain of v_c"),
-    config::number<&BacksteppingGains<S>::k2>("k2", "1/m^2", "> 0", "ky: lateral position-error gain of omega_c"),
-    config::number<&BacksteppingGains<S>::k3>("k3", "1/m", "> 0", "kth: heading-error gain of omega_c"),
-    config::number<&BacksteppingGains<S>::k4>("k4", "1/s", "> 0", "kv: longitudinal velocity-loop gain"),
-    config::number<&BacksteppingGains<S>::k5>("k5", "", ">= 0", "gamma_fr: adaptation gain of fr_hat (0 freezes it)"),
-    config::number<&BacksteppingGains<S>::k6>("k6", "1/s", "> 0", "kw: yaw-rate loop gain"),
-    config::number<&BacksteppingGains<S>::k7>("k7", "", ">= 0", "gamma_mu: adaptation gain of mu_hat (0 freezes it)"),
-    config::number<&BacksteppingGains<S>::fr_min>("fr_min", "", ">= 0", "lower bound of the projection box of fr_hat"),
-    config::number<&BacksteppingGains<S>::fr_max>("fr_max", "", "", "upper bound of fr_hat").with_rule("> fr_min"),
-    config::number<&BacksteppingGains<S>::mu_min>("mu_min", "", "> 0", "lower bound of mu_hat"),
-    config::number<&BacksteppingGains<S>::mu_max>("mu_max", "", "", "upper bound of mu_hat").with_rule("> mu_min"),
+    config::number<&BacksteppingGains<S>::k1>("k1", "1/s", "[1e-3, 1e4]", "kx: longitudinal position-error gain of v_c"),
+    config::number<&BacksteppingGains<S>::k2>("k2", "1/m^2", "[1e-3, 1e4]", "ky: lateral position-error gain of omega_c"),
+    config::number<&BacksteppingGains<S>::k3>("k3", "1/m", "[1e-3, 1e4]", "kth: heading-error gain of omega_c"),
+    config::number<&BacksteppingGains<S>::k4>("k4", "1/s", "[1e-3, 1e4]", "kv: longitudinal velocity-loop gain"),
+    config::number<&BacksteppingGains<S>::k5>("k5", "", "[0, 1e4]", "gamma_fr: adaptation gain of fr_hat (0 freezes it)"),
+    config::number<&BacksteppingGains<S>::k6>("k6", "1/s", "[1e-3, 1e4]", "kw: yaw-rate loop gain"),
+    config::number<&BacksteppingGains<S>::k7>("k7", "", "[0, 1e4]", "gamma_mu: adaptation gain of mu_hat (0 freezes it)"),
+    config::number<&BacksteppingGains<S>::fr_min>("fr_min", "", "[0, 10]", "lower bound of the projection box of fr_hat"),
+    config::number<&BacksteppingGains<S>::fr_max>("fr_max", "", "[0, 10]", "upper bound of fr_hat").with_rule("> fr_min"),
+    config::number<&BacksteppingGains<S>::mu_min>("mu_min", "", "(0, 10]", "lower bound of mu_hat"),
+    config::number<&BacksteppingGains<S>::mu_max>("mu_max", "", "(0, 10]", "upper bound of mu_hat").with_rule("> mu_min"),
 };
 
 template <class S>

@@ -93,11 +93,11 @@ DflGains<S> dfl_gains_sine_path() {
 
 template <class S>
 inline constexpr config::Param kDflParams[] = {
-    config::matrix<&DflGains<S>::Kp>("Kp", "1/s^3", "> 0", "position error gain (Tables 2, 4)", true)
+    config::matrix<&DflGains<S>::Kp>("Kp", "1/s^3", "(0, 1e6]", "position error gain (Tables 2, 4)", true)
         .with_rule("< Ka * Kv entry by entry (Routh-Hurwitz: s^3 + ka s^2 + kv s + kp stable)"),
-    config::matrix<&DflGains<S>::Kv>("Kv", "1/s^2", "> 0", "velocity error gain", true),
-    config::matrix<&DflGains<S>::Ka>("Ka", "1/s", "> 0", "acceleration error gain", true),
-    config::number<&DflGains<S>::vx_min_mps>("vx_min_mps", "m/s", "> 0",
+    config::matrix<&DflGains<S>::Kv>("Kv", "1/s^2", "(0, 1e5]", "velocity error gain", true),
+    config::matrix<&DflGains<S>::Ka>("Ka", "1/s", "(0, 1e4]", "acceleration error gain", true),
+    config::number<&DflGains<S>::vx_min_mps>("vx_min_mps", "m/s", "[1e-3, 10]",
                                              "floor on |vx| in the division of the law (docs/baselines.md)"),
 };
 

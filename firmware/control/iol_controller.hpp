@@ -72,17 +72,17 @@ inline constexpr const char* kPointKinematicsNames[] = {"paper", "exact"};
 
 template <class S>
 inline constexpr config::Param kIolParams[] = {
-    config::matrix<&IolGains<S>::Kp>("Kp", "1/s", "", "outer-loop gain of (15)", false)
+    config::matrix<&IolGains<S>::Kp>("Kp", "1/s", "(0, 1e4]", "outer-loop gain of (15)", false)
         .with_rule("symmetric positive definite"),
-    config::matrix<&IolGains<S>::K0>("K0", "1/s", "", "output dynamics y_dot = -K0 y of (26)", false)
+    config::matrix<&IolGains<S>::K0>("K0", "1/s", "(0, 1e4]", "output dynamics y_dot = -K0 y of (26)", false)
         .with_rule("symmetric positive definite"),
-    config::number<&IolGains<S>::k11>("k11", "", "> 0", "k11 of K(t), (42)"),
-    config::number<&IolGains<S>::k12>("k12", "", "", "k12 of K(t), (42); k21 = -k12"),
-    config::number<&IolGains<S>::k22>("k22", "", "> 0", "k22 of K(t), (42)"),
-    config::number<&IolGains<S>::alpha1>("alpha1", "", ">= 0", "weight of omega_d^2 in phi of (43)")
+    config::number<&IolGains<S>::k11>("k11", "", "[1e-3, 1e6]", "k11 of K(t), (42)"),
+    config::number<&IolGains<S>::k12>("k12", "", "[-1e6, 1e6]", "k12 of K(t), (42); k21 = -k12"),
+    config::number<&IolGains<S>::k22>("k22", "", "[1e-3, 1e6]", "k22 of K(t), (42)"),
+    config::number<&IolGains<S>::alpha1>("alpha1", "", "[0, 1e3]", "weight of omega_d^2 in phi of (43)")
         .with_rule("such that alpha1 + alpha2 > 0"),
-    config::number<&IolGains<S>::alpha2>("alpha2", "", ">= 0", "weight of v_xd^2 in phi of (43)"),
-    config::number<&IolGains<S>::det_min>("det_min", "", "> 0",
+    config::number<&IolGains<S>::alpha2>("alpha2", "", "[0, 1e3]", "weight of v_xd^2 in phi of (43)"),
+    config::number<&IolGains<S>::det_min>("det_min", "", "[1e-12, 1]",
                                           "smallest |k11 k22 - k12 k21| accepted by (27); below it u = 0"),
     config::choice<&IolGains<S>::kinematics>("kinematics", kPointKinematicsNames,
                                              "p_dot = R* v as (17) writes it (paper), or the exact velocity of z"),

@@ -54,14 +54,14 @@ template <class S>
 inline constexpr config::Param kMotorEnvelopeParams[] = {
     config::boolean<&MotorEnvelope<S>::enabled>(
         "enabled", "apply the limits: 0x6072 = peak / rated on the drives and, in the simulator, the envelope"),
-    config::number<&MotorEnvelope<S>::rated_torque_nm>("rated_torque_nm", "N m", "> 0",
+    config::number<&MotorEnvelope<S>::rated_torque_nm>("rated_torque_nm", "N m", "[1e-3, 1e5]",
                                                        "rated torque, 0x6076: the unit of 0x6071/0x6077 (0.1 % of it)"),
-    config::number<&MotorEnvelope<S>::peak_torque_nm>("peak_torque_nm", "N m", "> 0",
+    config::number<&MotorEnvelope<S>::peak_torque_nm>("peak_torque_nm", "N m", "[1e-3, 1e6]",
                                                       "peak (current-limited) torque, 0x6072")
         .with_rule(">= rated_torque_nm and <= 32.767 rated_torque_nm (0x6072 is per mille of the rated torque)"),
-    config::number<&MotorEnvelope<S>::stall_torque_nm>("stall_torque_nm", "N m", "> 0",
+    config::number<&MotorEnvelope<S>::stall_torque_nm>("stall_torque_nm", "N m", "[1e-3, 1e6]",
                                                        "torque at zero speed of the linear torque-speed envelope"),
-    config::number<&MotorEnvelope<S>::no_load_speed_radps>("no_load_speed_radps", "rad/s", "> 0",
+    config::number<&MotorEnvelope<S>::no_load_speed_radps>("no_load_speed_radps", "rad/s", "[1e-2, 1e4]",
                                                            "wheel speed at which the envelope reaches zero torque"),
 };
 

@@ -47,16 +47,16 @@ struct FrictionCoefficients {
 
 template <class S>
 inline constexpr config::Param kVehicleParams[] = {
-    config::number<&VehicleParams<S>::a_m>("a_m", "m", "> 0", "distance a from the centre of mass G to the front axle"),
-    config::number<&VehicleParams<S>::b_m>("b_m", "m", "> 0", "distance b from G to the rear axle"),
-    config::number<&VehicleParams<S>::tau_m>("tau_m", "m", "> 0", "half track width tau"),
-    config::number<&VehicleParams<S>::wheel_radius_m>("wheel_radius_m", "m", "> 0", "wheel radius r"),
-    config::number<&VehicleParams<S>::mass_kg>("mass_kg", "kg", "> 0", "mass m"),
-    config::number<&VehicleParams<S>::inertia_kgm2>("inertia_kgm2", "kg m^2", "> 0", "moment of inertia J about G"),
-    config::number<&VehicleParams<S>::d0_m>("d0_m", "m", "> 0",
+    config::number<&VehicleParams<S>::a_m>("a_m", "m", "[0.01, 10]", "distance a from the centre of mass G to the front axle"),
+    config::number<&VehicleParams<S>::b_m>("b_m", "m", "[0.01, 10]", "distance b from G to the rear axle"),
+    config::number<&VehicleParams<S>::tau_m>("tau_m", "m", "[0.01, 10]", "half track width tau"),
+    config::number<&VehicleParams<S>::wheel_radius_m>("wheel_radius_m", "m", "[0.01, 5]", "wheel radius r"),
+    config::number<&VehicleParams<S>::mass_kg>("mass_kg", "kg", "[0.1, 1e5]", "mass m"),
+    config::number<&VehicleParams<S>::inertia_kgm2>("inertia_kgm2", "kg m^2", "[1e-3, 1e6]", "moment of inertia J about G"),
+    config::number<&VehicleParams<S>::d0_m>("d0_m", "m", "[1e-3, 10]",
                                             "abscissa d0 of the point of interest z in the body frame (section 2.2)")
         .with_rule("< a_m (0 < d0_m < a_m, section 2.2)"),
-    config::number<&VehicleParams<S>::gravity_mps2>("gravity_mps2", "m/s^2", "> 0", "gravitational acceleration g"),
+    config::number<&VehicleParams<S>::gravity_mps2>("gravity_mps2", "m/s^2", "[0.1, 100]", "gravitational acceleration g"),
 };
 
 template <class S>
@@ -76,9 +76,9 @@ config::ConfigError VehicleParams<S>::check() const {
 
 template <class S>
 inline constexpr config::Param kFrictionCoefficientParams[] = {
-    config::number<&FrictionCoefficients<S>::mu>("mu", "", ">= 0", "lateral friction coefficient mu of (6), (7)"),
-    config::number<&FrictionCoefficients<S>::fr>("fr", "", ">= 0", "rolling resistance coefficient f_r of (5), (7)"),
-    config::number<&FrictionCoefficients<S>::beta>("beta", "s/m", "> 0",
+    config::number<&FrictionCoefficients<S>::mu>("mu", "", "[0, 10]", "lateral friction coefficient mu of (6), (7)"),
+    config::number<&FrictionCoefficients<S>::fr>("fr", "", "[0, 10]", "rolling resistance coefficient f_r of (5), (7)"),
+    config::number<&FrictionCoefficients<S>::beta>("beta", "s/m", "[1e-3, 1e6]",
                                                    "steepness beta of the tanh that approximates sign() in (5)-(7)"),
 };
 

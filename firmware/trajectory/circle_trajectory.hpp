@@ -47,9 +47,9 @@ inline constexpr const char* kCircleHeadingNames[] = {"as_written", "tangent"};
 
 template <class S>
 inline constexpr config::Param kCircleParams[] = {
-    config::list<&CircleConfig<S>::center_m>("center_m", "m", "", "centre [x_c, y_c] of the circle", 2, 2),
-    config::number<&CircleConfig<S>::radius_m>("radius_m", "m", "> 0", "radius r_c"),
-    config::number<&CircleConfig<S>::rate_radps>("rate_radps", "rad/s", "", "angular rate W_r (paper: 1, 2, 3)")
+    config::list<&CircleConfig<S>::center_m>("center_m", "m", "[-1e6, 1e6]", "centre [x_c, y_c] of the circle", 2, 2),
+    config::number<&CircleConfig<S>::radius_m>("radius_m", "m", "(0, 1e5]", "radius r_c"),
+    config::number<&CircleConfig<S>::rate_radps>("rate_radps", "rad/s", "[-100, 100]", "angular rate W_r (paper: 1, 2, 3)")
         .with_rule("such that radius_m * |rate_radps| >= 1e-3 m/s with heading: tangent (the heading is undefined at rest)"),
     config::choice<&CircleConfig<S>::heading>(
         "heading", kCircleHeadingNames,

@@ -99,14 +99,14 @@ struct PolynomialConfig {
 
 template <class S>
 inline constexpr config::Param kPolynomialParams[] = {
-    config::list<&PolynomialConfig<S>::x_coeffs>("x_coeffs", "m/s^k", "",
+    config::list<&PolynomialConfig<S>::x_coeffs>("x_coeffs", "m/s^k", "[-1e6, 1e6]",
                                                  "c0, c1, ... of X_zr(t) = sum_k c_k t^k (up to degree 7)", 1,
                                                  kPolynomialCoefficients)
         .with_rule("such that the reference speed stays finite and >= 1e-3 m/s on [0, heading_horizon_s] (with y_coeffs)"),
-    config::list<&PolynomialConfig<S>::y_coeffs>("y_coeffs", "m/s^k", "", "c0, c1, ... of Y_zr(t)", 1,
+    config::list<&PolynomialConfig<S>::y_coeffs>("y_coeffs", "m/s^k", "[-1e6, 1e6]", "c0, c1, ... of Y_zr(t)", 1,
                                                  kPolynomialCoefficients),
     config::number<&PolynomialConfig<S>::heading_horizon_s>(
-        "heading_horizon_s", "s", "> 0", "span [0, horizon] of the heading table and of the speed check")
+        "heading_horizon_s", "s", "(0, 1e5]", "span [0, horizon] of the heading table and of the speed check")
         .with_default_text("120, at least duration_s + 1")
         .with_rule(">= duration_s, and small enough that |theta_r_dot| * heading_horizon_s / 1024 <= pi/2"),
 };

@@ -40,13 +40,13 @@ struct SineConfig {
 
 template <class S>
 inline constexpr config::Param kSineParams[] = {
-    config::number<&SineConfig<S>::x0_m>("x0_m", "m", "", "X at t = 0"),
-    config::number<&SineConfig<S>::y0_m>("y0_m", "m", "", "Y offset"),
-    config::number<&SineConfig<S>::vx_mps>("vx_mps", "m/s", "", "forward rate of X (paper b)")
+    config::number<&SineConfig<S>::x0_m>("x0_m", "m", "[-1e6, 1e6]", "X at t = 0"),
+    config::number<&SineConfig<S>::y0_m>("y0_m", "m", "[-1e6, 1e6]", "Y offset"),
+    config::number<&SineConfig<S>::vx_mps>("vx_mps", "m/s", "[-100, 100]", "forward rate of X (paper b)")
         .with_rule("such that |vx_mps| >= 1e-3 m/s (the heading needs a moving reference)"),
-    config::number<&SineConfig<S>::amplitude_m>("amplitude_m", "m", "", "amplitude A (paper a)"),
-    config::number<&SineConfig<S>::w_radps>("w_radps", "rad/s", "", "angular frequency w (paper b)"),
-    config::number<&SineConfig<S>::phase_rad>("phase_rad", "rad", "", "phase"),
+    config::number<&SineConfig<S>::amplitude_m>("amplitude_m", "m", "[-1e5, 1e5]", "amplitude A (paper a)"),
+    config::number<&SineConfig<S>::w_radps>("w_radps", "rad/s", "[-100, 100]", "angular frequency w (paper b)"),
+    config::number<&SineConfig<S>::phase_rad>("phase_rad", "rad", "[-1e3, 1e3]", "phase"),
 };
 
 template <class S>

@@ -82,9 +82,9 @@ struct SplineConfig {
 };
 
 inline constexpr config::ParamColumn kWaypointColumns[] = {
-    {"t_s", "s", config::interval(">= 0")},
-    {"x_m", "m", config::interval("")},
-    {"y_m", "m", config::interval("")},
+    {"t_s", "s", config::interval("[0, 1e5]")},
+    {"x_m", "m", config::interval("[-1e6, 1e6]")},
+    {"y_m", "m", config::interval("[-1e6, 1e6]")},
 };
 
 template <class S>
@@ -94,11 +94,11 @@ inline constexpr config::Param kSplineParams[] = {
                                        kWaypointColumns, 2, kMaxWaypoints)
         .as_required()
         .with_rule("such that t_s increases strictly from one waypoint to the next"),
-    config::list<&SplineConfig<S>::start_velocity_mps>("start_velocity_mps", "m/s", "",
+    config::list<&SplineConfig<S>::start_velocity_mps>("start_velocity_mps", "m/s", "[-100, 100]",
                                                        "z_r_dot at the first waypoint [vx, vy]", 2, 2)
         .template given_by<&SplineConfig<S>::start_velocity_given>()
         .with_default_text("the chord velocity of the first segment"),
-    config::list<&SplineConfig<S>::end_velocity_mps>("end_velocity_mps", "m/s", "",
+    config::list<&SplineConfig<S>::end_velocity_mps>("end_velocity_mps", "m/s", "[-100, 100]",
                                                      "z_r_dot at the last waypoint [vx, vy]", 2, 2)
         .template given_by<&SplineConfig<S>::end_velocity_given>()
         .with_default_text("the chord velocity of the last segment"),

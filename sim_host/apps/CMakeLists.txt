@@ -5,7 +5,7 @@ target_link_libraries(skid_apps_common PUBLIC skid_io skid_sim PRIVATE skid_warn
 find_package(Threads REQUIRED)
 add_executable(skid-sim skid_sim_main.cpp)
 target_compile_definitions(skid-sim PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(skid-sim PRIVATE skid_apps_common Threads::Threads skid_warnings)
+target_link_libraries(skid-sim PRIVATE skid_apps_common skid_cli_options Threads::Threads skid_warnings)
 
 # Host generator of the MPS2 images' replay data (firmware/boards/mps2 builds it in a nested host build).
 add_executable(skid-replay-recorder replay_recorder.cpp)
@@ -13,4 +13,4 @@ target_link_libraries(skid-replay-recorder PRIVATE skid_sim skid_warnings)
 
 # skid-plant: the emulated robot on a SocketCAN interface (host-in-the-loop against skid-fw).
 add_executable(skid-plant skid_plant_main.cpp)
-target_link_libraries(skid-plant PRIVATE skid_apps_common skid_emu skid_hal_linux skid_warnings)
+target_link_libraries(skid-plant PRIVATE skid_apps_common skid_cli_options skid_emu skid_hal_linux skid_warnings)

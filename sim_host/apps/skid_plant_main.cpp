@@ -25,6 +25,7 @@
 #include "hal/linux/socketcan_bus.hpp"
 #include "scenario/scenario_parser.hpp"
 #include "app/robot_config.hpp"
+#include "cli/cli_options.hpp"
 #include "config_file/param_text.hpp"
 #include "config_file/robot_file.hpp"
 
@@ -48,17 +49,14 @@ int run(int argc, char** argv) {
   double idle_s = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](const char* name) -> std::string {
-      if (i + 1 >= argc) throw std::runtime_error(std::string(name) + " needs a value");
-      return argv[++i];
-    };
+    auto value = [&](const char* name) { return cli::option_value(argc, argv, i, name); };
     if (a == "--iface") iface = value("--iface");
     else if (a == "--controller") controller = value("--controller");
-    else if (a == "--out") out = value("--out");
+    else if (a == "--out") out = cli::nonempty_option(a, value("--out"));
     else if (a == "--exit-on-stop") exit_on_stop = true;
     else if (a == "--realtime") wall_heartbeats = true;
-    else if (a == "--idle-timeout-s") idle_s = std::stod(value("--idle-timeout-s"));
-    else if (a == "--ready-file") ready_file = value("--ready-file");
+    else if (a == "--idle-timeout-s") idle_s = cli::number_option(a, value("--idle-timeout-s"), config::interval("(0, 86400]"));
+    else if (a == "--ready-file") ready_file = cli::nonempty_option(a, value("--ready-file"));
     else if (a == "--node-ids") node_ids = value("--node-ids");
     else if (a == "-h" || a == "--help") {
       std::printf("%s", kUsage);
@@ -160,6 +158,8 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return run(argc, argv);
+  } catch (const cli::OptionError& e) {
+    return usage_error(e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skid-plant: %s\n", e.what());
     return 2;

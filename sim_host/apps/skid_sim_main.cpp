@@ -22,6 +22,7 @@
 #include "apps/config_doc.hpp"
 #include "apps/paper_tables.hpp"
 #include "apps/run_outputs.hpp"
+#include "cli/cli_options.hpp"
 #include "config_file/robot_file.hpp"
 #include "scenario/scenario_parser.hpp"
 
@@ -61,15 +62,8 @@ bool make_dir(const std::string& dir, std::string& err) {
   return true;
 }
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-/// The value after option argv[i] (advancing i); a missing value is a usage error.
-std::string option_value(int argc, char** argv, int& i, const char* name) {
-  if (i + 1 >= argc) throw UsageError(std::string(name) + " needs a value");
-  return argv[++i];
-}
+using UsageError = skid::cli::OptionError;
+using skid::cli::option_value;
 
 /// Creates the output directory (and its parents); prints why not and returns false on failure.
 bool make_output_dir(const std::string& dir) {
@@ -77,6 +71,17 @@ bool make_output_dir(const std::string& dir) {
   if (make_dir(dir, err)) return true;
   std::fprintf(stderr, "skid-sim: cannot create output directory %s\n", err.c_str());
   return false;
+}
+
+/// The in-process bus has no bit rate; the robot's has. A rate beyond it runs here, with this warning, and
+/// skid-fw refuses the robot file (config_file::check_bus_capacity).
+void warn_beyond_bus(const skid::sim::Scenario& sc) {
+  const double max_hz = skid::config_file::bus_capacity_hz(sc.robot);
+  if (sc.robot.timing.rate_hz <= max_hz) return;
+  std::fprintf(stderr,
+               "skid-sim: warning: %s: timing.rate_hz %g Hz is beyond the %.1f Hz the robot's bus carries at "
+               "can.bitrate_bps = %u bit/s; the simulator's bus has no bit rate, skid-fw refuses this robot file\n",
+               sc.robot.name, sc.robot.timing.rate_hz, max_hz, static_cast<unsigned>(sc.robot.can.bitrate_bps));
 }
 
 void print_result(const skid::sim::NamedRun& r) {
@@ -107,7 +112,7 @@ int cmd_run(int argc, char** argv) {
     auto value = [&](const char* name) { return option_value(argc, argv, i, name); };
     if (a == "--controller") controller = value("--controller");
     else if (a == "--mode") mode = value("--mode");
-    else if (a == "--out") out = value("--out");
+    else if (a == "--out") out = skid::cli::nonempty_option(a, value("--out"));
     else if (a == "--plot") plot = true;
     else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
     else if (file.empty()) file = a;
@@ -128,6 +133,7 @@ int cmd_run(int argc, char** argv) {
     std::fprintf(stderr, "skid-sim: %s\n", e.what());
     return 2;
   }
+  if (mode == "firmware") warn_beyond_bus(sc);
   if (!make_output_dir(out)) return 1;
   int rc = 0;
   std::vector<std::string> stems;
@@ -151,8 +157,8 @@ int cmd_paper(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* name) { return option_value(argc, argv, i, name); };
-    if (a == "--scenarios") scen_dir = value("--scenarios");
-    else if (a == "--out") out = value("--out");
+    if (a == "--scenarios") scen_dir = skid::cli::nonempty_option(a, value("--scenarios"));
+    else if (a == "--out") out = skid::cli::nonempty_option(a, value("--out"));
     else if (a == "--no-plots") plots = false;
     else if (a == "--no-rate-sweep") sweep = false;
     else return usage_error("unknown argument " + a);
@@ -247,7 +253,7 @@ int cmd_robot_config(int argc, char** argv) {
   std::string file, out;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--out") out = option_value(argc, argv, i, "--out");
+    if (a == "--out") out = skid::cli::nonempty_option(a, option_value(argc, argv, i, "--out"));
     else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
     else if (file.empty()) file = a;
     else return usage_error("more than one scenario file given");
@@ -260,6 +266,7 @@ int cmd_robot_config(int argc, char** argv) {
     std::fprintf(stderr, "skid-sim: %s\n", e.what());
     return 2;
   }
+  warn_beyond_bus(sc);
   const std::string text = skid::config_file::robot_config_yaml(
       sc.robot, "Robot configuration of the scenario " + file + ", written by skid-sim robot-config.\n"
                 "skid-fw runs on it; its keys: docs/robot-config.md.");

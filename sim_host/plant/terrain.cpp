@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace skid::sim {
 namespace {
 
 double bilinear(const std::vector<double>& v, int nx, int ny, double fx, double fy) {
+  // A position that is not a number (a diverging state) has no friction: NaN, which the run's divergence check
+  // reports. It must not reach the index arithmetic below (a NaN survives std::clamp, and its conversion to int
+  // is undefined).
+  if (std::isnan(fx) || std::isnan(fy)) return std::numeric_limits<double>::quiet_NaN();
   fx = std::clamp(fx, 0.0, static_cast<double>(nx - 1));
   fy = std::clamp(fy, 0.0, static_cast<double>(ny - 1));
   const int i0 = std::min(static_cast<int>(fx), nx - 2 < 0 ? 0 : nx - 2);

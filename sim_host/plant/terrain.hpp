@@ -19,8 +19,9 @@ enum class TerrainType { kConstant = 0, kBump = 1, kStep = 2, kGrid = 3 };
 
 inline constexpr const char* kTerrainTypeNames[] = {"constant", "bump", "step", "grid"};
 
-/// The largest grid side (nx, ny).
-inline constexpr int kMaxTerrainGridSide = 4096;
+/// The largest grid side (nx, ny): 256 x 256 points, so that a grid's two lists (131072 values) stay within the
+/// loader's node limit (config_file::kMaxYamlNodes) and its file within the size limit.
+inline constexpr int kMaxTerrainGridSide = 256;
 
 struct TerrainMap {
   TerrainType type = TerrainType::kConstant;
@@ -54,30 +55,30 @@ struct TerrainMap {
 inline constexpr config::Param kTerrainParams[] = {
     config::choice<&TerrainMap::type>("type", kTerrainTypeNames,
                              "constant, the bump of 4.2, the step of 4.3, or a grid (bilinear, clamped outside)"),
-    config::number<&TerrainMap::mu>("mu", "", ">= 0", "mu (constant; base of the bump; before the step)")
+    config::number<&TerrainMap::mu>("mu", "", "[0, 10]", "mu (constant; base of the bump; before the step)")
         .only_with("type", TerrainType::kConstant, TerrainType::kBump, TerrainType::kStep),
-    config::number<&TerrainMap::fr>("fr", "", ">= 0", "f_r (constant; base of the bump; before the step)")
+    config::number<&TerrainMap::fr>("fr", "", "[0, 10]", "f_r (constant; base of the bump; before the step)")
         .only_with("type", TerrainType::kConstant, TerrainType::kBump, TerrainType::kStep),
-    config::number<&TerrainMap::amplitude_per_m>("amplitude_per_m", "1/m", "",
+    config::number<&TerrainMap::amplitude_per_m>("amplitude_per_m", "1/m", "[-10, 10]",
                                         "A of c(X) = c0 (1 + A (X - Xc) exp(-w (X - Xc)^2))")
         .only_with("type", TerrainType::kBump),
-    config::number<&TerrainMap::center_x_m>("center_x_m", "m", "", "Xc of the bump").only_with("type", TerrainType::kBump),
-    config::number<&TerrainMap::width_per_m2>("width_per_m2", "1/m^2", "> 0", "w of the bump").only_with("type", TerrainType::kBump),
-    config::number<&TerrainMap::step_x_m>("step_x_m", "m", "", "X of the step").only_with("type", TerrainType::kStep),
-    config::number<&TerrainMap::mu_after>("mu_after", "", ">= 0", "mu for X >= step_x_m").only_with("type", TerrainType::kStep),
-    config::number<&TerrainMap::fr_after>("fr_after", "", ">= 0", "f_r for X >= step_x_m").only_with("type", TerrainType::kStep),
-    config::number<&TerrainMap::x0_m>("x0_m", "m", "", "X of the first grid column").only_with("type", TerrainType::kGrid).as_required(),
-    config::number<&TerrainMap::y0_m>("y0_m", "m", "", "Y of the first grid row").only_with("type", TerrainType::kGrid).as_required(),
-    config::number<&TerrainMap::dx_m>("dx_m", "m", "> 0", "grid spacing in X").only_with("type", TerrainType::kGrid).as_required(),
-    config::number<&TerrainMap::dy_m>("dy_m", "m", "> 0", "grid spacing in Y").only_with("type", TerrainType::kGrid).as_required(),
-    config::integer<&TerrainMap::nx>("nx", "", "[2, 4096]", "grid columns").only_with("type", TerrainType::kGrid).as_required(),
-    config::integer<&TerrainMap::ny>("ny", "", "[2, 4096]", "grid rows").only_with("type", TerrainType::kGrid).as_required(),
-    config::list<&TerrainMap::mu_values>("mu_values", "", ">= 0", "mu at the grid points, row-major (y outer)", 4,
+    config::number<&TerrainMap::center_x_m>("center_x_m", "m", "[-1e6, 1e6]", "Xc of the bump").only_with("type", TerrainType::kBump),
+    config::number<&TerrainMap::width_per_m2>("width_per_m2", "1/m^2", "[1e-9, 1e3]", "w of the bump").only_with("type", TerrainType::kBump),
+    config::number<&TerrainMap::step_x_m>("step_x_m", "m", "[-1e6, 1e6]", "X of the step").only_with("type", TerrainType::kStep),
+    config::number<&TerrainMap::mu_after>("mu_after", "", "[0, 10]", "mu for X >= step_x_m").only_with("type", TerrainType::kStep),
+    config::number<&TerrainMap::fr_after>("fr_after", "", "[0, 10]", "f_r for X >= step_x_m").only_with("type", TerrainType::kStep),
+    config::number<&TerrainMap::x0_m>("x0_m", "m", "[-1e6, 1e6]", "X of the first grid column").only_with("type", TerrainType::kGrid).as_required(),
+    config::number<&TerrainMap::y0_m>("y0_m", "m", "[-1e6, 1e6]", "Y of the first grid row").only_with("type", TerrainType::kGrid).as_required(),
+    config::number<&TerrainMap::dx_m>("dx_m", "m", "[1e-3, 1e5]", "grid spacing in X").only_with("type", TerrainType::kGrid).as_required(),
+    config::number<&TerrainMap::dy_m>("dy_m", "m", "[1e-3, 1e5]", "grid spacing in Y").only_with("type", TerrainType::kGrid).as_required(),
+    config::integer<&TerrainMap::nx>("nx", "", "[2, 256]", "grid columns").only_with("type", TerrainType::kGrid).as_required(),
+    config::integer<&TerrainMap::ny>("ny", "", "[2, 256]", "grid rows").only_with("type", TerrainType::kGrid).as_required(),
+    config::list<&TerrainMap::mu_values>("mu_values", "", "[0, 10]", "mu at the grid points, row-major (y outer)", 4,
                                 kMaxTerrainGridSide * kMaxTerrainGridSide)
         .only_with("type", TerrainType::kGrid)
         .as_required()
         .with_rule("nx * ny values"),
-    config::list<&TerrainMap::fr_values>("fr_values", "", ">= 0", "f_r at the grid points, row-major (y outer)", 4,
+    config::list<&TerrainMap::fr_values>("fr_values", "", "[0, 10]", "f_r at the grid points, row-major (y outer)", 4,
                                 kMaxTerrainGridSide * kMaxTerrainGridSide)
         .only_with("type", TerrainType::kGrid)
         .as_required()

@@ -30,7 +30,7 @@ struct PlantParams {
 };
 
 inline constexpr config::Param kPlantParams[] = {
-    config::number<&PlantParams::beta>("beta", "s/m", "> 0", "beta of the plant's friction (5)-(7)"),
+    config::number<&PlantParams::beta>("beta", "s/m", "[1e-3, 1e6]", "beta of the plant's friction (5)-(7)"),
 };
 inline constexpr config::ParamTable kPlantTable{kPlantParams};
 constexpr const config::ParamTable& PlantParams::params() { return kPlantTable; }
@@ -57,7 +57,7 @@ struct Metrics {
 };
 
 inline constexpr config::Param kMetricsParams[] = {
-    config::list<&Metrics::rms_window_s>("rms_window_s", "s", ">= 0", "[t0, t1] of the RMS errors", 2, 2)
+    config::list<&Metrics::rms_window_s>("rms_window_s", "s", "[0, 3600]", "[t0, t1] of the RMS errors", 2, 2)
         .with_default_text("[0, duration_s]")
         .with_rule("t0 < t1 <= duration_s"),
 };
@@ -75,11 +75,11 @@ struct DivergenceBounds {
 };
 
 inline constexpr config::Param kDivergenceParams[] = {
-    config::number<&DivergenceBounds::max_speed_mps>("max_speed_mps", "m/s", "> 0",
+    config::number<&DivergenceBounds::max_speed_mps>("max_speed_mps", "m/s", "(0, 1e4]",
                                                      "a run stops (exit code 3) beyond this |vx| or |vy|"),
-    config::number<&DivergenceBounds::max_yaw_rate_radps>("max_yaw_rate_radps", "rad/s", "> 0",
+    config::number<&DivergenceBounds::max_yaw_rate_radps>("max_yaw_rate_radps", "rad/s", "(0, 1e4]",
                                                           "... beyond this |omega|"),
-    config::number<&DivergenceBounds::max_position_error_m>("max_position_error_m", "m", "> 0",
+    config::number<&DivergenceBounds::max_position_error_m>("max_position_error_m", "m", "(0, 1e6]",
                                                             "... beyond this |z - z_r|"),
 };
 inline constexpr config::ParamTable kDivergenceTable{kDivergenceParams};
@@ -87,12 +87,12 @@ constexpr const config::ParamTable& DivergenceBounds::params() { return kDiverge
 
 /// The initial state's keys, entries of model::StateVector.
 inline constexpr config::Param kInitialStateParams[] = {
-    config::element<model::StateVector<double>, model::kX>("X_m", "m", "", "X of the centre of mass G"),
-    config::element<model::StateVector<double>, model::kY>("Y_m", "m", "", "Y of G"),
-    config::element<model::StateVector<double>, model::kTheta>("theta_rad", "rad", "", "heading theta"),
-    config::element<model::StateVector<double>, model::kVx>("vx_mps", "m/s", "", "body velocity vx"),
-    config::element<model::StateVector<double>, model::kVy>("vy_mps", "m/s", "", "body velocity vy"),
-    config::element<model::StateVector<double>, model::kOmega>("omega_radps", "rad/s", "", "yaw rate omega"),
+    config::element<model::StateVector<double>, model::kX>("X_m", "m", "[-1e6, 1e6]", "X of the centre of mass G"),
+    config::element<model::StateVector<double>, model::kY>("Y_m", "m", "[-1e6, 1e6]", "Y of G"),
+    config::element<model::StateVector<double>, model::kTheta>("theta_rad", "rad", "[-1e3, 1e3]", "heading theta"),
+    config::element<model::StateVector<double>, model::kVx>("vx_mps", "m/s", "[-100, 100]", "body velocity vx"),
+    config::element<model::StateVector<double>, model::kVy>("vy_mps", "m/s", "[-100, 100]", "body velocity vy"),
+    config::element<model::StateVector<double>, model::kOmega>("omega_radps", "rad/s", "[-100, 100]", "yaw rate omega"),
 };
 inline constexpr config::ParamTable kInitialStateTable{kInitialStateParams};
 

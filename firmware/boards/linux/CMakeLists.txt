@@ -14,6 +14,11 @@ if(SKID_BUILD_HOST)
   target_include_directories(skid_csv_log PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(skid_csv_log PUBLIC skid_core PRIVATE skid_warnings)
 
+  # Command-line options of skid-fw, skid-sim and skid-plant: numbers parsed whole and range-checked.
+  add_library(skid_cli_options STATIC cli/cli_options.cpp)
+  target_include_directories(skid_cli_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(skid_cli_options PUBLIC skid_core PRIVATE skid_warnings)
+
   add_executable(skid-fw skid_fw_main.cpp)
-  target_link_libraries(skid-fw PRIVATE skid_config_file skid_csv_log skid_hal_linux skid_hal_lockstep skid_warnings)
+  target_link_libraries(skid-fw PRIVATE skid_cli_options skid_config_file skid_csv_log skid_hal_linux skid_hal_lockstep skid_warnings)
 endif()

@@ -28,6 +28,7 @@
 #include "app/realtime_loop.hpp"
 #include "app/robot_config.hpp"
 #include "canopen/robot_bus_layout.hpp"
+#include "cli/cli_options.hpp"
 #include "config_file/param_text.hpp"
 #include "config_file/robot_file.hpp"
 #include "csv/control_log.hpp"
@@ -68,30 +69,21 @@ int run(int argc, char** argv) {
   double watchdog_s = 5.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](const char* name) -> std::string {
-      if (i + 1 >= argc) throw std::runtime_error(std::string(name) + " needs a value");
-      return argv[++i];
-    };
+    auto value = [&](const char* name) { return cli::option_value(argc, argv, i, name); };
     // An integer option within [lo, hi]; anything else is a usage error naming the option and the range.
-    auto integer = [&](const char* name, long lo, long hi) -> int {
-      const std::string v = value(name);
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < lo || n > hi)
-        throw std::runtime_error(std::string(name) + " must be an integer in [" + std::to_string(lo) + ", " +
-                                 std::to_string(hi) + "] (got '" + v + "')");
-      return static_cast<int>(n);
+    auto integer = [&](const char* name, long lo, long hi) {
+      return static_cast<int>(cli::integer_option(name, value(name), lo, hi));
     };
     if (a == "--iface") iface = value("--iface");
     else if (a == "--controller") controller = value("--controller");
     else if (a == "--mode") mode = value("--mode");
-    else if (a == "--out") out = value("--out");
+    else if (a == "--out") out = cli::nonempty_option("--out", value("--out"));
     else if (a == "--rt-priority") rt_priority = integer("--rt-priority", 0, 99);
     else if (a == "--cpu") cpu = integer("--cpu", 0, 1023);
     else if (a == "--node-ids") node_ids = value("--node-ids");
     else if (a == "--max-missing") max_missing = integer("--max-missing", 1, 1000000);
     else if (a == "--heartbeat-timeout-ms") heartbeat_timeout_ms = integer("--heartbeat-timeout-ms", 1, 65535);
-    else if (a == "--watchdog-s") watchdog_s = std::stod(value("--watchdog-s"));
+    else if (a == "--watchdog-s") watchdog_s = cli::number_option(a, value("--watchdog-s"), config::interval("(0, 86400]"));
     else if (a == "-h" || a == "--help") {
       std::printf("%s", kUsage);
       return 0;
@@ -101,7 +93,6 @@ int run(int argc, char** argv) {
   }
   if (file.empty()) return usage_error("missing ROBOT_FILE");
   if (mode != "lockstep" && mode != "realtime") return usage_error("--mode must be lockstep or realtime");
-  if (!(watchdog_s > 0)) return usage_error("--watchdog-s must be > 0");
 
   app::RobotConfig robot;
   try {
@@ -270,6 +261,8 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return run(argc, argv);
+  } catch (const cli::OptionError& e) {
+    return usage_error(e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skid-fw: %s\n", e.what());
     return 2;

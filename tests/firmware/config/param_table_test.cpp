@@ -270,7 +270,7 @@ TEST(ParamTable, TheCoreStructsCheckTheirTablesInFloatToo) {
   CHECK_TRUE(v.check().ok());
   v.mass_kg = 0.0f;
   STRCMP_EQUAL("mass_kg", v.check().field);
-  STRCMP_EQUAL("> 0", v.check().allowed);
+  STRCMP_EQUAL("[0.1, 1e5]", v.check().allowed);
   v = {};
   v.d0_m = v.a_m;  // the cross-field rule 0 < d0 < a
   STRCMP_EQUAL("d0_m", v.check().field);

@@ -234,7 +234,7 @@ TEST(SplineTrajectory, RejectsBadWaypointsNamingTheField) {
   CHECK_FALSE(many.push_back(kMaxWaypoints, kMaxWaypoints, 0.0));
   const skid::config::ConfigError e = s.init(many);
   STRCMP_EQUAL("waypoints", e.field);
-  STRCMP_EQUAL("a list of 2 to 64 entries [t_s, x_m, y_m], t_s >= 0", e.allowed);
+  STRCMP_EQUAL("a list of 2 to 64 entries [t_s, x_m, y_m], t_s [0, 1e5], x_m [-1e6, 1e6], y_m [-1e6, 1e6]", e.allowed);
   LONGS_EQUAL(0, s.waypoint_count());
 }
 

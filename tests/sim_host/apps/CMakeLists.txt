@@ -22,3 +22,9 @@ add_test(NAME config_docs_match_the_tables
 add_test(NAME config_doc_check_detects_a_stale_doc
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/config_doc_test.sh $<TARGET_FILE:skid-sim> ${PROJECT_SOURCE_DIR}/docs/robot-config.md)
 set_tests_properties(config_docs_match_the_tables config_doc_check_detects_a_stale_doc PROPERTIES LABELS "docs")
+
+# Command-line numbers of the three programs: exit 2 naming the option.
+add_test(NAME cli_numbers_are_checked
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_numbers.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
+                 $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml)
+set_tests_properties(cli_numbers_are_checked PROPERTIES LABELS "apps" PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")

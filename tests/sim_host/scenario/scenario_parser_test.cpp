@@ -71,9 +71,9 @@ TEST(ScenarioParser, UnknownKeysAreRejectedWithTheirPath) {
 }
 
 TEST(ScenarioParser, OutOfRangeValuesNameTheRange) {
-  STRCMP_CONTAINS("controllers.iol.k11: must be > 0", error_of("controllers: {iol: {k11: -3}}\n").c_str());
+  STRCMP_CONTAINS("controllers.iol.k11: must be [1e-3, 1e6]", error_of("controllers: {iol: {k11: -3}}\n").c_str());
   STRCMP_CONTAINS("vehicle.mass_kg", error_of("vehicle: {mass_kg: 0}\n").c_str());
-  STRCMP_CONTAINS("must be > 0", error_of("vehicle: {mass_kg: 0}\n").c_str());
+  STRCMP_CONTAINS("must be [0.1, 1e5]", error_of("vehicle: {mass_kg: 0}\n").c_str());
   STRCMP_CONTAINS("timing.actuation_delay_periods", error_of("timing: {actuation_delay_periods: 2}\n").c_str());
   STRCMP_CONTAINS("[0, 1]", error_of("timing: {actuation_delay_periods: 2}\n").c_str());
   STRCMP_CONTAINS("vehicle.d0_m: must be < a_m (0 < d0_m < a_m", error_of("vehicle: {d0_m: 0.5}\n").c_str());
@@ -222,7 +222,7 @@ TEST(ScenarioParser, ScenarioRulesBetweenRobotAndPlant) {
   STRCMP_CONTAINS("test.yaml: metrics.rms_window_s: must be t0 < t1 <= duration_s (line 6)",
                   error_of("metrics: {rms_window_s: [0, 6]}\n").c_str());
   STRCMP_CONTAINS("metrics.rms_window_s: must be", error_of("metrics: {rms_window_s: [3, 2]}\n").c_str());
-  STRCMP_CONTAINS("test.yaml: metrics.rms_window_s[0]: must be a list of 2 numbers, each >= 0",
+  STRCMP_CONTAINS("test.yaml: metrics.rms_window_s[0]: must be a list of 2 numbers, each in [0, 3600]",
                   error_of("metrics: {rms_window_s: [-1, 2]}\n").c_str());
   STRCMP_CONTAINS("test.yaml: terrain.mu_values: must be nx * ny values (line 6)",
                   error_of("terrain: {type: grid, x0_m: 0, y0_m: 0, dx_m: 1, dy_m: 1, nx: 3, ny: 2, "

@@ -1,3 +1,8 @@
 skid_add_test(sim_tests SOURCES iol_closed_loop_test.cpp run_test.cpp LIBS skid_apps_common)
 target_compile_definitions(sim_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(sim_tests PRIVATE SKID_TEST_NO_LEAK_DETECTION)
+
+# Every accepted value of every numeric key runs (completes or stops with a reason), no NaN outside the
+# documented columns.
+skid_add_test(parameter_bounds_tests SOURCES parameter_bounds_test.cpp LIBS skid_sim skid_config_file LABELS sim)
+target_compile_definitions(parameter_bounds_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKID_TEST_NO_LEAK_DETECTION)

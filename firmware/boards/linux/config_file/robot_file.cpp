@@ -1,10 +1,13 @@
 #include "config_file/robot_file.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <sstream>
 
+#include "canopen/robot_bus_layout.hpp"
+#include "config_file/param_text.hpp"
 #include "trajectory/any_trajectory.hpp"
 
 namespace skid::config_file {
@@ -23,6 +26,23 @@ void check_trajectory_builds(const app::RobotConfig& robot, const KeyLocations& 
   raise_if_failed(e.in_section("trajectory"), app::RobotConfig::params(), &copy, where, file);
 }
 
+double bus_capacity_hz(const app::RobotConfig& robot) {
+  return canopen::max_rate_hz(app::bus_layout(robot), static_cast<double>(robot.can.bitrate_bps), 1.0);
+}
+
+void check_bus_capacity(const app::RobotConfig& robot, const KeyLocations& where, const std::string& file) {
+  const double max_hz = bus_capacity_hz(robot);
+  if (robot.timing.rate_hz <= max_hz) return;
+  const KeyLocation* loc = locate(where, "timing.rate_hz");
+  char limit[64];
+  std::snprintf(limit, sizeof limit, "%.1f", max_hz);
+  throw ConfigFileError((loc != nullptr ? loc->file : file) + ": timing.rate_hz: must be <= " + limit +
+                        " Hz, the most the bus carries at can.bitrate_bps = " + std::to_string(robot.can.bitrate_bps) +
+                        " bit/s (every cycle's frames and the heartbeats, docs/can-protocol.md); got " +
+                        format_number(robot.timing.rate_hz) +
+                        (loc != nullptr && loc->line > 0 ? " (line " + std::to_string(loc->line) + ")" : ""));
+}
+
 namespace {
 
 app::RobotConfig read_robot(const YAML::Node& root, const std::string& file) {
@@ -31,6 +51,7 @@ app::RobotConfig read_robot(const YAML::Node& root, const std::string& file) {
   apply_robot_defaults(robot, where);
   raise_if_failed(robot.check(), app::RobotConfig::params(), &robot, where, file);
   check_trajectory_builds(robot, where, file);
+  check_bus_capacity(robot, where, file);
   return robot;
 }
 

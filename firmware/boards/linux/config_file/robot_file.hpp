@@ -10,7 +10,8 @@
 
 namespace skid::config_file {
 
-/// Reads and checks a robot file. Throws ConfigFileError naming the file, the key and the allowed range.
+/// Reads and checks a robot file. Throws ConfigFileError naming the file, the key and the allowed range. A robot
+/// file runs on a real bus: its timing.rate_hz must also fit can.bitrate_bps (check_bus_capacity()).
 app::RobotConfig load_robot_config(const std::string& path);
 /// The same from YAML text; `file` names it in messages.
 app::RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& file);
@@ -21,6 +22,13 @@ void apply_robot_defaults(app::RobotConfig& robot, const KeyLocations& where);
 /// Builds the trajectory once: the spline's speed and turn-rate checks need the built curve. Throws
 /// ConfigFileError naming trajectory.<key>.
 void check_trajectory_builds(const app::RobotConfig& robot, const KeyLocations& where, const std::string& file);
+
+/// The highest control rate whose cyclic frames and heartbeats fit the bus at can.bitrate_bps (100 % load;
+/// canopen::max_rate_hz) [Hz].
+double bus_capacity_hz(const app::RobotConfig& robot);
+/// Throws ConfigFileError naming timing.rate_hz when it exceeds bus_capacity_hz(). The simulator's in-memory
+/// bus has no bit rate: a scenario beyond it runs, with a warning (skid-sim).
+void check_bus_capacity(const app::RobotConfig& robot, const KeyLocations& where, const std::string& file);
 
 /// The robot file of a configuration: every applicable key, numbers exact (reading it back gives the identical
 /// struct). header: comment lines written first (without '#').

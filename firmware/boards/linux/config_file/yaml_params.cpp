@@ -1,9 +1,20 @@
 #include "config_file/yaml_params.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstdint>
+#include <cstring>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "config_file/param_text.hpp"
 
@@ -29,7 +40,33 @@ std::string line_suffix(int line) { return line > 0 ? " (line " + std::to_string
 
 std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
-bool present(const YAML::Node& n) { return n.IsDefined() && !n.IsNull(); }
+/// Names and texts are plain or quoted scalars, or tagged !!str; another tag is an error.
+void require_text_tag(const YAML::Node& n, const std::string& file, const std::string& path, const std::string& allowed) {
+  const std::string& tag = n.Tag();
+  if (tag == "?" || tag == "!" || tag == "tag:yaml.org,2002:str") return;
+  fail(file, path, "'" + n.Scalar() + "' is tagged " + tag + "; write it plain or quoted; must be " + allowed, n);
+}
+
+/// A value given: the key is there, whatever its value (`key: ~` is given, and an error where it is read).
+bool given_value(const YAML::Node& n) { return n.IsDefined(); }
+
+[[noreturn]] void fail_null(const std::string& file, const std::string& path, const std::string& allowed,
+                            const YAML::Node& n) {
+  fail(file, path, "has no value (null); write " + allowed + ", or leave the key out for its default", n);
+}
+
+/// Numbers and booleans are plain scalars: "1.5" in quotes or with a tag other than the core schema's own
+/// (!!float, !!int; !!bool) is a text, not a number.
+void require_plain(const YAML::Node& n, const std::string& file, const std::string& path, const char* what,
+                   std::initializer_list<const char*> core_tags, const std::string& allowed) {
+  const std::string& tag = n.Tag();
+  if (tag == "?") return;
+  for (const char* t : core_tags)
+    if (tag == t) return;
+  if (tag == "!")
+    fail(file, path, "'" + n.Scalar() + "' is quoted, so it is a text, not " + what + "; write it without quotes; must be " + allowed, n);
+  fail(file, path, "'" + n.Scalar() + "' is tagged " + tag + ", not " + what + "; write it plain; must be " + allowed, n);
+}
 
 /// An inline section on the way to an entry, whose condition must hold too.
 struct Guard {
@@ -104,6 +141,8 @@ class Reader {
     for (const LevelNode& ln : nodes) {
       std::map<std::string, int> seen;  // a key twice in one mapping (YAML readers keep the first)
       for (const auto& kv : ln.node) {
+        if (!kv.first.IsScalar())
+          fail(ln.src->file, path, "a key must be a name, not a list or a mapping", kv.first);
         const std::string key = kv.first.Scalar();
         if (const auto [it, fresh] = seen.emplace(key, line_number(kv.first)); !fresh)
           fail(ln.src->file, join(path, key), "given twice in this mapping, first at line " + std::to_string(it->second),
@@ -123,7 +162,7 @@ class Reader {
       std::vector<LevelNode> given;
       for (const LevelNode& ln : nodes) {
         const YAML::Node n = ln.node[key];
-        if (present(n) && in_scope(group, *ln.src)) given.push_back({n, ln.src});
+        if (given_value(n) && in_scope(group, *ln.src)) given.push_back({n, ln.src});
       }
       if (group.front()->p->type == ParamType::kSection) {
         section(group, given, kp, main_file);
@@ -154,8 +193,10 @@ class Reader {
       if (required) fail(main_file, kp, "missing; must be a mapping", YAML::Node());
       return;
     }
-    for (const LevelNode& g : given)
+    for (const LevelNode& g : given) {
+      if (g.node.IsNull()) fail_null(g.src->file, kp, "a mapping of keys to values", g.node);
       if (!g.node.IsMap()) fail(g.src->file, kp, "expected a mapping of keys to values", g.node);
+    }
     record(kp, given.front());
     level(roots, given, kp);
   }
@@ -185,7 +226,10 @@ class Reader {
   double number(const Param& p, const config::Interval& range, const YAML::Node& n, const std::string& file,
                 const std::string& path) {
     const std::string allowed = range.bounded() ? range.text : "a finite number";
-    if (!n.IsScalar()) fail(file, path, "expected a number; must be " + allowed, n);
+    if (n.IsNull()) fail_null(file, path, "a number", n);
+    if (!n.IsScalar()) fail(file, path, "expected a number, not a " + std::string(n.IsMap() ? "mapping" : "list") +
+                                            "; must be " + allowed, n);
+    require_plain(n, file, path, "a number", {"tag:yaml.org,2002:float", "tag:yaml.org,2002:int"}, allowed);
     double v = 0;
     try {
       v = n.as<double>();
@@ -206,6 +250,7 @@ class Reader {
     const YAML::Node& n = g.node;
     const std::string& file = g.src->file;
     const std::string allowed = allowed_with_rule(p);
+    if (n.IsNull()) fail_null(file, kp, allowed, n);
     switch (p.type) {
       case ParamType::kNumber:
       case ParamType::kInteger:
@@ -213,12 +258,14 @@ class Reader {
         return;
       case ParamType::kBoolean: {
         bool b = false;
+        if (n.IsScalar()) require_plain(n, file, kp, "true or false", {"tag:yaml.org,2002:bool"}, allowed);
         if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) fail(file, kp, "expected true or false", n);
         p.set(owner, 0, b ? 1.0 : 0.0);
         return;
       }
       case ParamType::kChoice: {
         if (n.IsScalar()) {
+          require_text_tag(n, file, kp, allowed);
           for (int i = 0; i < p.choice_count; ++i) {
             if (n.Scalar() == p.choices[i]) {
               p.set(owner, 0, static_cast<double>(i));
@@ -231,6 +278,7 @@ class Reader {
       }
       case ParamType::kText:
         if (!n.IsScalar()) fail(file, kp, "expected a text; must be " + allowed, n);
+        require_text_tag(n, file, kp, allowed);
         if (!p.set_text(owner, n.Scalar().data(), n.Scalar().size())) fail(file, kp, "must be " + allowed, n);
         return;
       case ParamType::kList:
@@ -359,10 +407,99 @@ void write_level(const std::vector<Entry>& entries, int indent, std::string& out
   }
 }
 
+
+std::string file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a plain file";
+}
+
+/// The streaming pass of parse_yaml(): counts documents and nodes from the parser's events, builds nothing,
+/// and knows the key path of each node for its message.
+class EventCounter : public YAML::EventHandler {
+ public:
+  explicit EventCounter(std::string file) : file_(std::move(file)) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1)
+      throw ConfigFileError(file_ + ": a second YAML document at line " + std::to_string(mark.line + 1) +
+                            "; a configuration file is one document");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string& value) override {
+    node(mark, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark, nullptr);
+    stack_.push_back({false, true, {}, 0});
+  }
+  void OnSequenceEnd() override { stack_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark, nullptr);
+    stack_.push_back({true, true, {}, 0});
+  }
+  void OnMapEnd() override { stack_.pop_back(); }
+
+ private:
+  struct Level {
+    bool map;
+    bool at_key;      ///< a mapping: the next node is a key
+    std::string key;  ///< a mapping: the last key read (names the value that follows it)
+    std::size_t index;
+  };
+
+  /// One node; in a mapping a key and a value alternate (a scalar key names the value's path).
+  void node(const YAML::Mark& mark, const std::string* scalar) {
+    if (++nodes_ > kMaxYamlNodes)
+      throw ConfigFileError(file_ + ": " + (path().empty() ? std::string("document") : path()) +
+                            ": more than " + std::to_string(kMaxYamlNodes) +
+                            " YAML nodes in the file (a list far longer than any key allows?) (line " +
+                            std::to_string(mark.line + 1) + ")");
+    if (stack_.empty()) return;
+    Level& l = stack_.back();
+    if (l.map) {
+      if (l.at_key) l.key = scalar != nullptr ? *scalar : "?";
+      l.at_key = !l.at_key;
+    } else {
+      l.index++;
+    }
+  }
+
+  std::string path() const {
+    std::string p;
+    for (const Level& l : stack_) {
+      if (l.map) {
+        if (!l.key.empty()) p += (p.empty() ? "" : ".") + l.key;
+      } else if (l.index > 0) {
+        p += "[" + std::to_string(l.index - 1) + "]";
+      }
+    }
+    return p;
+  }
+
+  std::string file_;
+  int documents_ = 0;
+  std::size_t nodes_ = 0;
+  std::vector<Level> stack_;
+};
+
 }  // namespace
 
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxConfigFileBytes)
+    throw ConfigFileError(file + ": " + std::to_string(text.size()) + " bytes; a configuration file has at most " +
+                          std::to_string(kMaxConfigFileBytes) + " bytes");
   try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    EventCounter counter(file);
+    while (parser.HandleNextDocument(counter)) {
+    }
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigFileError(file + ": not valid YAML: " + e.what());
@@ -370,12 +507,43 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
 }
 
 YAML::Node load_yaml(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigFileError(path + ": cannot open the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw ConfigFileError(path + ": cannot read the file");
-  return parse_yaml(ss.str(), path);
+  // O_NONBLOCK: opening a FIFO without a writer does not wait; fstat() then refuses everything but a regular
+  // file before a byte is read (a FIFO, /dev/zero, a terminal, a directory, a socket).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw ConfigFileError(path + ": cannot open the file: " + std::strerror(errno));
+  struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw ConfigFileError(path + ": cannot read the file: " + std::strerror(errno));
+  if (!S_ISREG(st.st_mode))
+    throw ConfigFileError(path + ": not a regular file (" + file_kind(st.st_mode) +
+                          "); a configuration file must be a regular file");
+  if (static_cast<std::uintmax_t>(st.st_size) > kMaxConfigFileBytes)
+    throw ConfigFileError(path + ": " + std::to_string(st.st_size) + " bytes; a configuration file has at most " +
+                          std::to_string(kMaxConfigFileBytes) + " bytes");
+  // Read at most one byte past the limit: a file that grows while it is read (or a regular file of the /proc
+  // kind whose size says 0) is still bounded.
+  std::string text;
+  char buf[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw ConfigFileError(path + ": cannot read the file: " + std::strerror(errno));
+    if (n == 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    if (text.size() > kMaxConfigFileBytes)
+      throw ConfigFileError(path + ": more than " + std::to_string(kMaxConfigFileBytes) +
+                            " bytes; a configuration file has at most " + std::to_string(kMaxConfigFileBytes) +
+                            " bytes");
+  }
+  if (!text.empty() && text.back() != '\n') {
+    const auto lines = std::count(text.begin(), text.end(), '\n') + 1;
+    throw ConfigFileError(path + ": the last line (line " + std::to_string(lines) +
+                          ") does not end with a newline: the file may be cut off; end it with a newline");
+  }
+  return parse_yaml(text, path);
 }
 
 KeyLocations read_params(const ParamTable& table, void* object, const std::vector<YamlSource>& sources) {
@@ -385,7 +553,11 @@ KeyLocations read_params(const ParamTable& table, void* object, const std::vecto
     if (!s.root.IsMap()) fail(s.file, "", "expected a mapping of keys to values", s.root);
     nodes.push_back({s.root, &s});
   }
-  Reader(where).level({{&table, object, 0}}, nodes, "");
+  try {
+    Reader(where).level({{&table, object, 0}}, nodes, "");
+  } catch (const YAML::Exception& e) {  // the reader checks shapes first; this is the net under it
+    throw ConfigFileError((sources.empty() ? std::string() : sources.front().file + ": ") + e.what());
+  }
   return where;
 }
 

@@ -12,10 +12,20 @@
 // scenario); a key given by two sources is an error that names both places. Sections of the same key from
 // different tables (the scenario's `timing.substep_s` beside the robot's `timing.rate_hz`) are one mapping.
 //
+// Limits, checked before anything is built from the text (docs/scenario-format.md, "File limits"): a file is
+// a regular file of at most kMaxConfigFileBytes whose last line ends with a newline (a file cut off mid-line is
+// refused); the text is one YAML document of at most kMaxYamlNodes nodes, counted by a streaming pass over the
+// parser's events before the node tree is built (yaml-cpp's tree takes about 500 bytes per node). Numbers and
+// booleans are plain scalars: a quoted scalar ("1.5"), a `!!str` or any other tag but the core schema's own
+// (!!float, !!int, !!bool) is an error where one belongs; `key: ~`, `key: null` and `key:` with nothing are
+// errors (leave the key out for its default); a key that is not a name (a mapping or a list as a key) is an
+// error.
+//
 // Writing: every applicable entry, in table order, as block mappings with flow lists; numbers printed exactly
 // (format_number), so that reading the text back gives the identical struct.
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -44,9 +54,16 @@ struct KeyLocation {
 /// Every key read (sections, entries, list entries "trajectory.waypoints[2]") by dotted path.
 using KeyLocations = std::map<std::string, KeyLocation>;
 
-/// Parses YAML text; a syntax error is a ConfigFileError naming `file`.
+/// Largest configuration file (robot file, scenario, included robot file) [bytes].
+inline constexpr std::size_t kMaxConfigFileBytes = std::size_t{1} << 20;
+/// Most YAML nodes (scalars, lists, mappings) of one file: bounds the parser's memory (about 130 MB).
+inline constexpr std::size_t kMaxYamlNodes = std::size_t{1} << 18;
+
+/// Parses YAML text of one document within the limits above; a syntax error, a second document, too many
+/// nodes or too long a text is a ConfigFileError naming `file` (and the key path and line where known).
 YAML::Node parse_yaml(const std::string& text, const std::string& file);
-/// Reads a whole file (ConfigFileError if it cannot be read) and parses it.
+/// Reads a whole file and parses it: refused up front (ConfigFileError) unless it is a regular file of at most
+/// kMaxConfigFileBytes whose last line is complete (FIFOs, devices, directories are never read).
 YAML::Node load_yaml(const std::string& path);
 
 /// Reads the sources into object through table (see above). Throws ConfigFileError.

@@ -10,3 +10,6 @@ add_test(NAME skid_fw_symbol_check_rejects_skid_plant
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/skid_fw_symbols.sh ${CMAKE_NM} $<TARGET_FILE:skid-plant>)
 set_tests_properties(skid_fw_links_no_simulator skid_fw_symbol_check_rejects_skid_plant PROPERTIES LABELS "firmware;board")
 set_tests_properties(skid_fw_symbol_check_rejects_skid_plant PROPERTIES WILL_FAIL TRUE)
+
+# Command-line numbers (skid-fw, skid-sim, skid-plant share the helper).
+skid_add_test(cli_options_tests SOURCES cli_options_test.cpp LIBS skid_cli_options LABELS firmware board)

@@ -47,6 +47,8 @@ std::vector<RobotConfig> variants() {
       r.trajectory.spline.push_back(20.0, 10.0, 0.0);
       r.trajectory.spline.start_velocity_given = true;
       r.trajectory.spline.start_velocity_mps << 0.5, 0.0;
+      r.trajectory.spline.end_velocity_given = true;  // both optional lists given: their bounds are walked
+      r.trajectory.spline.end_velocity_mps << 0.5, 0.0;
     }
     out.push_back(r);
   }
@@ -168,7 +170,7 @@ TEST(RobotFile, CrossFieldRulesNameTheKeyAsTheFileWritesIt) {
   expect("controllers: {dfl: {Kp: [300, 195], Kv: [100, 1], Ka: [20, 13]}}\n",
          "controllers.dfl.Kp[1]: must be < Ka * Kv entry by entry (Routh-Hurwitz");
   expect("controllers: {backstepping: {fr_min: 0.5, fr_max: 0.5}}\n", "controllers.backstepping.fr_max: must be > fr_min");
-  expect("controllers: {backstepping: {k2: 0}}\n", "controllers.backstepping.k2: must be > 0; got 0");
+  expect("controllers: {backstepping: {k2: 0}}\n", "controllers.backstepping.k2: must be [1e-3, 1e4]; got 0");
   expect("can: {drive_node_ids: [1, 2, 3, 2]}\n", "can.drive_node_ids[3]: must be pairwise different");
   expect("can: {localization_node_id: 4}\n", "can.drive_node_ids[3]: must be pairwise different");
   expect("can: {bitrate_bps: 300000}\n", "can.bitrate_bps: must be a CiA 301 bit rate");
@@ -235,7 +237,7 @@ TEST(RobotFile, WritingAndReadingBackGivesTheIdenticalStruct) {
     r.estimates.mu = 1.0 / 3.0;
     r.controllers.iol.Kp(0, 1) = r.controllers.iol.Kp(1, 0) = 1e-17;
     r.controllers.active = skid::control::ControllerKind::kBackstepping;
-    r.controllers.dfl.vx_min_mps = 5e-324;
+    r.controllers.dfl.vx_min_mps = 1e-2 / 7.0;
     r.trajectory.polynomial.y_coeffs = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1e-300};
     r.motor.enabled = false;
     r.can.drive_node_ids = {9, 8, 7, 6};
@@ -258,7 +260,7 @@ TEST(RobotFile, ParametersAreFoundAndSetByTheirFilePath) {
   RobotConfig r;
   auto k11 = skid::config::find_param(r, "controllers.iol.k11");
   CHECK_TRUE(static_cast<bool>(k11));
-  STRCMP_EQUAL("> 0", k11.param->allowed);
+  STRCMP_EQUAL("[1e-3, 1e6]", k11.param->allowed);
   k11.set(42.0);
   DOUBLES_EQUAL(42.0, r.controllers.iol.k11, 0.0);
   skid::config::find_param(r, "trajectory.radius_m").set(3.0);  // the circle's while the type is circle

@@ -36,8 +36,11 @@ config::ConfigError RobotConfig::check() const {
       !(trajectory.polynomial.heading_horizon_s >= duration_s))
     return config::rule_violation(trajectory::PolynomialConfig<double>::params(), "heading_horizon_s")
         .in_section("trajectory");
-  if (!(supervisor.heartbeat_timeout_ms > can.heartbeat_producer_ms))
+  if (!(supervisor.heartbeat_timeout_ms > can.heartbeat_producer_ms) ||
+      !(std::uint64_t{supervisor.heartbeat_timeout_ms} * 1000u >= timing.period_us()))
     return config::rule_violation(SupervisorConfig::params(), "heartbeat_timeout_ms").in_section("supervisor");
+  if (!(std::uint64_t{supervisor.enable_timeout_ms} * 1000u >= kEnablePeriods * timing.period_us()))
+    return config::rule_violation(SupervisorConfig::params(), "enable_timeout_ms").in_section("supervisor");
   if (!(std::floor(static_cast<double>(timing.period_us()) * supervisor.feedback_deadline_periods) >= 1.0))
     return config::rule_violation(SupervisorConfig::params(), "feedback_deadline_periods").in_section("supervisor");
   return {};

@@ -34,6 +34,7 @@ inline constexpr std::size_t kMissionNameCapacity = 48;    ///< 47 characters an
 inline constexpr std::size_t kInterfaceNameCapacity = 16;  ///< IFNAMSIZ of Linux, NUL included
 inline constexpr double kMinRunPeriods = 10;               ///< duration_s is at least this many control periods
 inline constexpr double kMaxLogRows = 1e6;                 ///< duration_s / log_period_s at most
+inline constexpr std::uint64_t kEnablePeriods = 5;        ///< supervisor.enable_timeout_ms at least this many periods
 
 /// The bus layout's defaults: the one statement of the default node IDs.
 inline constexpr canopen::RobotBusLayout kDefaultBusLayout{};
@@ -151,13 +152,17 @@ inline constexpr config::Param kSupervisorParams[] = {
     config::integer<&SupervisorConfig::heartbeat_timeout_ms>(
         "heartbeat_timeout_ms", "ms", "[1, 65535]",
         "a node silent for longer fails the run (skid-fw --heartbeat-timeout-ms)")
-        .with_rule("> can.heartbeat_producer_ms"),
+        .with_rule("> can.heartbeat_producer_ms and >= one control period (1000 / timing.rate_hz ms): the node "
+                   "looks at the bus once a cycle, so a shorter timeout fails at the first cycle"),
     config::integer<&SupervisorConfig::boot_up_timeout_ms>("boot_up_timeout_ms", "ms", "[1, 600000]",
                                                            "start-up: every node's boot-up after the NMT reset"),
     config::integer<&SupervisorConfig::sdo_timeout_ms>("sdo_timeout_ms", "ms", "[1, 60000]",
                                                        "start-up: each SDO answer"),
     config::integer<&SupervisorConfig::enable_timeout_ms>("enable_timeout_ms", "ms", "[1, 600000]",
-                                                          "start-up: the CiA 402 enable sequence of the drives"),
+                                                          "start-up: the CiA 402 enable sequence of the drives")
+        .with_rule(">= 5 control periods (5000 / timing.rate_hz ms): the sequence takes 4 SYNC periods "
+                   "(statusword, shutdown, switch on, enable operation, each answered at the next SYNC), one more "
+                   "for a real bus's jitter"),
 };
 inline constexpr config::ParamTable kSupervisorTable{kSupervisorParams};
 constexpr const config::ParamTable& SupervisorConfig::params() { return kSupervisorTable; }

@@ -175,6 +175,18 @@ TEST(RobotFile, CrossFieldRulesNameTheKeyAsTheFileWritesIt) {
   expect("can: {localization_node_id: 4}\n", "can.drive_node_ids[3]: must be pairwise different");
   expect("can: {bitrate_bps: 300000}\n", "can.bitrate_bps: must be a CiA 301 bit rate");
   expect("supervisor: {heartbeat_timeout_ms: 100}\n", "supervisor.heartbeat_timeout_ms: must be > can.heartbeat_producer_ms");
+  // A rate so low that start-up cannot finish: the enable sequence takes 4 periods, the heartbeats are read
+  // once a period. 1 Hz with the defaults (1000 ms, 250 ms) fails both; each rule is named.
+  const std::string slow = "name: t\nduration_s: 20\ntrajectory: {type: sine}\n";
+  STRCMP_CONTAINS("supervisor.heartbeat_timeout_ms: must be > can.heartbeat_producer_ms and >= one control period",
+                  error_of(slow + "timing: {rate_hz: 1}\n").c_str());
+  STRCMP_CONTAINS("supervisor.enable_timeout_ms: must be >= 5 control periods (5000 / timing.rate_hz ms)",
+                  error_of(slow + "timing: {rate_hz: 1}\nsupervisor: {heartbeat_timeout_ms: 1000}\n").c_str());
+  STRCMP_CONTAINS("supervisor.enable_timeout_ms: must be >= 5 control periods",
+                  error_of(slow + "timing: {rate_hz: 2}\nsupervisor: {heartbeat_timeout_ms: 500}\n").c_str());
+  STRCMP_EQUAL("", error_of(slow + "timing: {rate_hz: 1}\nsupervisor: {heartbeat_timeout_ms: 1000, "
+                                   "enable_timeout_ms: 5000}\n").c_str());
+  CHECK_EQUAL(std::string(), error_of(kMinimal + "timing: {rate_hz: 5}\n"));  // 1000 ms = 5 periods of 200 ms
   expect("timing: {rate_hz: 100000}\nsupervisor: {feedback_deadline_periods: 0.05}\n",
          "supervisor.feedback_deadline_periods: must be such that the deadline is at least 1 us; got 0.05");
   expect("timing: {rate_hz: 300}\n", "timing.rate_hz: must be such that 1e6 / rate_hz is a whole number of microseconds");

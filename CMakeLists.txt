@@ -6,6 +6,7 @@ option(SKID_BUILD_HOST "Build the host side (simulator, scenario parser, Linux H
 option(SKID_BUILD_TESTS "Build the CppUTest unit tests" ON)
 option(SKID_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
 option(SKID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SKID_BUILD_FUZZ "Build the libFuzzer targets and their CTest entries (clang; the fuzz preset)" OFF)
 option(SKID_BUILD_BAREMETAL_IMAGE "Build the Cortex-M4 test image and its qemu tests (arm-none-eabi toolchain only)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -33,6 +34,15 @@ if(SKID_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
+if(SKID_BUILD_FUZZ)
+  # libFuzzer (docs/fuzzing.md): every object is instrumented for coverage; the fuzz targets link the
+  # fuzzer's main (tests/fuzz). The sanitizers come from SKID_SANITIZE, which the fuzz preset sets.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SKID_BUILD_FUZZ needs clang (libFuzzer); configure with the fuzz preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 if(SKID_BUILD_HOST)
   # Configuration files (the Linux board's robot file loader, the simulator's scenarios).
   find_package(yaml-cpp QUIET)
@@ -54,6 +64,10 @@ endif()
 
 if(SKID_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+
+if(SKID_BUILD_FUZZ AND SKID_BUILD_HOST)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(SKID_BUILD_BENCH AND SKID_BUILD_HOST AND NOT CMAKE_CROSSCOMPILING)

@@ -43,36 +43,37 @@ struct PlantParams {
   AdaptiveTolerance tolerance() const { return {rel_tol, abs_tol}; }
 };
 
-/// plant.vehicle: the entries of model::VehicleParams the plant's dynamics use, defaults written as the robot's.
+/// plant.vehicle: the entries of model::VehicleParams the plant's dynamics use, defaults written as the robot's;
+/// the intervals are those of vehicle.* (model/vehicle_params.hpp), where their reasons are written.
 inline constexpr config::Param kPlantVehicleParams[] = {
-    config::number<&model::VehicleParams<double>::a_m>("a_m", "m", "> 0", "distance a from G to the front axle")
+    config::number<&model::VehicleParams<double>::a_m>("a_m", "m", "[0.01, 10]", "distance a from G to the front axle")
         .with_default_text("vehicle.a_m"),
-    config::number<&model::VehicleParams<double>::b_m>("b_m", "m", "> 0", "distance b from G to the rear axle")
+    config::number<&model::VehicleParams<double>::b_m>("b_m", "m", "[0.01, 10]", "distance b from G to the rear axle")
         .with_default_text("vehicle.b_m"),
-    config::number<&model::VehicleParams<double>::tau_m>("tau_m", "m", "> 0", "half track width tau")
+    config::number<&model::VehicleParams<double>::tau_m>("tau_m", "m", "[0.01, 10]", "half track width tau")
         .with_default_text("vehicle.tau_m"),
-    config::number<&model::VehicleParams<double>::wheel_radius_m>("wheel_radius_m", "m", "> 0", "wheel radius r")
+    config::number<&model::VehicleParams<double>::wheel_radius_m>("wheel_radius_m", "m", "[0.01, 5]", "wheel radius r")
         .with_default_text("vehicle.wheel_radius_m"),
-    config::number<&model::VehicleParams<double>::mass_kg>("mass_kg", "kg", "> 0", "mass m")
+    config::number<&model::VehicleParams<double>::mass_kg>("mass_kg", "kg", "[0.1, 1e5]", "mass m")
         .with_default_text("vehicle.mass_kg"),
-    config::number<&model::VehicleParams<double>::inertia_kgm2>("inertia_kgm2", "kg m^2", "> 0",
+    config::number<&model::VehicleParams<double>::inertia_kgm2>("inertia_kgm2", "kg m^2", "[1e-3, 1e6]",
                                                                "moment of inertia J about G")
         .with_default_text("vehicle.inertia_kgm2"),
-    config::number<&model::VehicleParams<double>::gravity_mps2>("gravity_mps2", "m/s^2", "> 0",
+    config::number<&model::VehicleParams<double>::gravity_mps2>("gravity_mps2", "m/s^2", "[0.1, 100]",
                                                                "gravitational acceleration g")
         .with_default_text("vehicle.gravity_mps2"),
 };
 inline constexpr config::ParamTable kPlantVehicleTable{kPlantVehicleParams};
 
 inline constexpr config::Param kPlantParams[] = {
-    config::number<&PlantParams::beta>("beta", "s/m", "> 0", "beta of the plant's friction (5)-(7)"),
+    config::number<&PlantParams::beta>("beta", "s/m", "[1e-3, 1e6]", "beta of the plant's friction (5)-(7)"),
     config::choice<&PlantParams::integrator>(
         "integrator", kPlantIntegratorNames,
         "firmware mode's plant integration over each control period: RK4 at timing.substep_s, or adaptive "
         "Dormand-Prince 5(4) (docs/plant-integration.md); paper mode always uses RK4"),
     config::number<&PlantParams::rel_tol>("rel_tol", "", "[1e-12, 1e-2]", "dopri5: relative error tolerance")
         .only_with("integrator", PlantIntegrator::kDopri5),
-    config::list<&PlantParams::abs_tol>("abs_tol", "m, m, rad, m/s, m/s, rad/s", "> 0",
+    config::list<&PlantParams::abs_tol>("abs_tol", "m, m, rad, m/s, m/s, rad/s", "[1e-12, 1]",
                                         "dopri5: absolute error tolerance of X, Y, theta, vx, vy, omega", 6, 6)
         .only_with("integrator", PlantIntegrator::kDopri5),
     config::section<&PlantParams::vehicle>("vehicle", "the simulated vehicle where it differs from vehicle.*",
@@ -104,7 +105,7 @@ struct Metrics {
 };
 
 inline constexpr config::Param kMetricsParams[] = {
-    config::list<&Metrics::rms_window_s>("rms_window_s", "s", ">= 0", "[t0, t1] of the RMS errors", 2, 2)
+    config::list<&Metrics::rms_window_s>("rms_window_s", "s", "[0, 3600]", "[t0, t1] of the RMS errors", 2, 2)
         .with_default_text("[0, duration_s]")
         .with_rule("t0 < t1 <= duration_s"),
 };
@@ -122,11 +123,11 @@ struct DivergenceBounds {
 };
 
 inline constexpr config::Param kDivergenceParams[] = {
-    config::number<&DivergenceBounds::max_speed_mps>("max_speed_mps", "m/s", "> 0",
+    config::number<&DivergenceBounds::max_speed_mps>("max_speed_mps", "m/s", "(0, 1e4]",
                                                      "a run stops (exit code 3) beyond this |vx| or |vy|"),
-    config::number<&DivergenceBounds::max_yaw_rate_radps>("max_yaw_rate_radps", "rad/s", "> 0",
+    config::number<&DivergenceBounds::max_yaw_rate_radps>("max_yaw_rate_radps", "rad/s", "(0, 1e4]",
                                                           "... beyond this |omega|"),
-    config::number<&DivergenceBounds::max_position_error_m>("max_position_error_m", "m", "> 0",
+    config::number<&DivergenceBounds::max_position_error_m>("max_position_error_m", "m", "(0, 1e6]",
                                                             "... beyond this |z - z_r|"),
 };
 inline constexpr config::ParamTable kDivergenceTable{kDivergenceParams};
@@ -134,12 +135,12 @@ constexpr const config::ParamTable& DivergenceBounds::params() { return kDiverge
 
 /// The initial state's keys, entries of model::StateVector.
 inline constexpr config::Param kInitialStateParams[] = {
-    config::element<model::StateVector<double>, model::kX>("X_m", "m", "", "X of the centre of mass G"),
-    config::element<model::StateVector<double>, model::kY>("Y_m", "m", "", "Y of G"),
-    config::element<model::StateVector<double>, model::kTheta>("theta_rad", "rad", "", "heading theta"),
-    config::element<model::StateVector<double>, model::kVx>("vx_mps", "m/s", "", "body velocity vx"),
-    config::element<model::StateVector<double>, model::kVy>("vy_mps", "m/s", "", "body velocity vy"),
-    config::element<model::StateVector<double>, model::kOmega>("omega_radps", "rad/s", "", "yaw rate omega"),
+    config::element<model::StateVector<double>, model::kX>("X_m", "m", "[-1e6, 1e6]", "X of the centre of mass G"),
+    config::element<model::StateVector<double>, model::kY>("Y_m", "m", "[-1e6, 1e6]", "Y of G"),
+    config::element<model::StateVector<double>, model::kTheta>("theta_rad", "rad", "[-1e3, 1e3]", "heading theta"),
+    config::element<model::StateVector<double>, model::kVx>("vx_mps", "m/s", "[-100, 100]", "body velocity vx"),
+    config::element<model::StateVector<double>, model::kVy>("vy_mps", "m/s", "[-100, 100]", "body velocity vy"),
+    config::element<model::StateVector<double>, model::kOmega>("omega_radps", "rad/s", "[-100, 100]", "yaw rate omega"),
 };
 inline constexpr config::ParamTable kInitialStateTable{kInitialStateParams};
 

@@ -31,7 +31,14 @@ add_test(NAME config_doc_check_detects_a_stale_doc
                  ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:skid-sim>)
 set_tests_properties(config_docs_match_the_tables config_doc_check_detects_a_stale_doc PROPERTIES LABELS "docs")
 
+# The scripts below start the host programs themselves (GNU parallel, several programs), so they do not run under
+# the aarch64 preset's qemu-user (label no-qemu-user); the programs' code is covered there by the unit tests.
 # A sweep sharded with GNU parallel and merged equals the single-process sweep (docs/sweeps.md).
 add_test(NAME sweep_shards_merge_to_the_single_process_report
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh $<TARGET_FILE:skid-sim> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml)
-set_tests_properties(sweep_shards_merge_to_the_single_process_report PROPERTIES LABELS "sim_host")
+set_tests_properties(sweep_shards_merge_to_the_single_process_report PROPERTIES LABELS "sim_host;no-qemu-user")
+# Command-line numbers of the three programs: exit 2 naming the option.
+add_test(NAME cli_numbers_are_checked
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_numbers.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
+                 $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml)
+set_tests_properties(cli_numbers_are_checked PROPERTIES LABELS "apps;no-qemu-user" PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")

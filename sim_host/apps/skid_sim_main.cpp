@@ -413,13 +413,6 @@ int cmd_config_doc(int argc, char** argv) {
   return rc;
 }
 
-/// Parses a whole number of at most `max`; false if text is not one.
-bool parse_count(const std::string& text, std::uint64_t max, std::uint64_t& v) {
-  if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos) return false;
-  v = std::stoull(text);
-  return v <= max;
-}
-
 /// Writes sweep.csv and summary.csv of rows into dir, prints the summary; plots if asked.
 int write_sweep_report(const std::string& dir, const skid::sim::SweepMeta& meta, const std::vector<skid::sim::SweepRow>& rows,
                        bool plot) {
@@ -457,36 +450,29 @@ int cmd_sweep(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* name) { return option_value(argc, argv, i, name); };
-    std::uint64_t n = 0;
     if (a == "--controller") controller = value("--controller");
     else if (a == "--mode") mode = value("--mode");
-    else if (a == "--out") out = value("--out");
+    else if (a == "--out") out = skid::cli::nonempty_option(a, value("--out"));
     else if (a == "--vary") vary.push_back(value("--vary"));
     else if (a == "--plot") plot = true;
     else if (a == "--quiet") spec.progress = false;
     else if (a == "--runs") {
-      const std::string v = value("--runs");
-      if (!parse_count(v, 1000000000ull, spec.runs) || spec.runs == 0) return usage_error("--runs must be a whole number in [1, 1e9] (got '" + v + "')");
+      spec.runs = skid::cli::unsigned_option(a, value("--runs"), 1, 1000000000ull);
       have_runs = true;
     } else if (a == "--seed") {
-      const std::string v = value("--seed");
-      if (!parse_count(v, UINT64_MAX, spec.seed)) return usage_error("--seed must be a whole number in [0, 2^64) (got '" + v + "')");
+      spec.seed = skid::cli::unsigned_option(a, value("--seed"), 0, UINT64_MAX);
       have_seed = true;
     } else if (a == "--threads") {
-      const std::string v = value("--threads");
-      if (!parse_count(v, 1024, n) || n == 0) return usage_error("--threads must be a whole number in [1, 1024] (got '" + v + "')");
-      spec.threads = static_cast<unsigned>(n);
+      spec.threads = static_cast<unsigned>(skid::cli::unsigned_option(a, value("--threads"), 1, 1024));
     } else if (a == "--run") {
-      const std::string v = value("--run");
-      if (!parse_count(v, 1000000000ull, n)) return usage_error("--run must be a run index (got '" + v + "')");
-      spec.only_run = static_cast<long long>(n);
+      spec.only_run = static_cast<long long>(skid::cli::unsigned_option(a, value("--run"), 0, 999999999ull));
     } else if (a == "--shard") {
       const std::string v = value("--shard");
       const std::size_t slash = v.find('/');
-      std::uint64_t k = 0;
-      if (slash == std::string::npos || !parse_count(v.substr(0, slash), 1000000ull, k) ||
-          !parse_count(v.substr(slash + 1), 1000000ull, n) || n == 0 || k >= n)
-        return usage_error("--shard must be K/N with 0 <= K < N (got '" + v + "')");
+      if (slash == std::string::npos) return usage_error("--shard must be K/N with 0 <= K < N (got '" + v + "')");
+      const std::uint64_t k = skid::cli::unsigned_option("--shard K", v.substr(0, slash), 0, 999999ull);
+      const std::uint64_t n = skid::cli::unsigned_option("--shard N", v.substr(slash + 1), 1, 1000000ull);
+      if (k >= n) return usage_error("--shard must be K/N with 0 <= K < N (got '" + v + "')");
       spec.shard = k;
       spec.shards = n;
     } else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);

@@ -32,6 +32,16 @@ long integer_option(const std::string& option, const std::string& text, long lo,
   return v;
 }
 
+std::uint64_t unsigned_option(const std::string& option, const std::string& text, std::uint64_t lo, std::uint64_t hi) {
+  std::uint64_t v = 0;
+  const char* const end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v, 10);  // no sign accepted for an unsigned type
+  if (text.empty() || ec != std::errc() || ptr != end || v < lo || v > hi)
+    throw OptionError(option + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" +
+                      got(text));
+  return v;
+}
+
 std::string nonempty_option(const std::string& option, const std::string& text) {
   if (text.empty()) throw OptionError(option + " needs a non-empty value");
   return text;

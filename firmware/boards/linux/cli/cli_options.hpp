@@ -4,6 +4,7 @@
 // Errors are OptionError, which the programs report as usage errors (exit code 2).
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -21,6 +22,10 @@ double number_option(const std::string& option, const std::string& text, const c
 
 /// A whole number within [lo, hi]: "--cpu must be an integer in [0, 1023] (got '1.5')".
 long integer_option(const std::string& option, const std::string& text, long lo, long hi);
+
+/// A whole non-negative number within [lo, hi] over the full 64 bits (counts, seeds):
+/// "--seed must be an integer in [0, 18446744073709551615] (got '-1')".
+std::uint64_t unsigned_option(const std::string& option, const std::string& text, std::uint64_t lo, std::uint64_t hi);
 
 /// A text that must not be empty (a directory, a file or interface name): "--out needs a non-empty value".
 std::string nonempty_option(const std::string& option, const std::string& text);

@@ -40,7 +40,7 @@ skid_core_layer(model DEPENDS math)
 skid_core_layer(trajectory DEPENDS model SOURCES trajectory/instantiations.cpp)
 skid_core_layer(control DEPENDS trajectory
   SOURCES control/tracking_controller.cpp control/iol_instantiations.cpp control/dfl_instantiations.cpp
-          control/backstepping_instantiations.cpp)
+          control/backstepping_instantiations.cpp control/envelope_instantiations.cpp)
 skid_core_layer(canopen DEPENDS config HAL
   SOURCES canopen/301/emcy.cpp canopen/301/heartbeat_consumer.cpp canopen/301/nmt.cpp
           canopen/301/object_dictionary.cpp canopen/301/pdo.cpp canopen/301/sdo.cpp canopen/301/sdo_client.cpp

@@ -2,6 +2,7 @@
 
 #include "canopen/301/cob_id.hpp"
 #include "canopen/301/nmt.hpp"
+#include "model/rigid_body_dynamics.hpp"
 #include "model/vehicle_state.hpp"
 
 namespace skid::app {
@@ -53,6 +54,9 @@ config::ConfigError ControlNodeConfig::check() const {
   if (period_us == 0) return {"period_us", "> 0"};
   if (feedback_deadline_us == 0 || feedback_deadline_us > period_us) return {"feedback_deadline_us", "1..period_us"};
   if (max_missing_cycles == 0) return {"max_missing_cycles", ">= 1"};
+  if (const config::ConfigError m = motor.check(); !m.ok()) return m;
+  if (const config::ConfigError a = allocation.check(); !a.ok()) return a;
+  if (const config::ConfigError g = governor.check(); !g.ok()) return g;
   return {};
 }
 
@@ -84,6 +88,10 @@ ControlNode::ControlNode(const ControlNodeConfig& config, const model::VehiclePa
   const auto& l = config_.startup.layout;
   for (int w = 0; w < canopen::kWheelCount; ++w) emcy_.add_node(l.drive_node[w]);
   emcy_.add_node(l.localization_node);
+  // The governor's feed-forward table over the run's span of reference time (start-up work, no heap).
+  const double period_s = static_cast<double>(config_.period_us) * 1e-6;
+  governor_.init(config_.governor, config_.governor_envelope, trajectory_.get(),
+                 static_cast<double>(config_.cycles) * period_s, period_s);
 }
 
 void ControlNode::start(std::uint64_t now_us) {
@@ -260,7 +268,20 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
   for (int w = 0; w < canopen::kWheelCount; ++w) r.statusword[w] = drive_fb_[w].statusword;
   const double theta = theta_.update(theta_bam_);
   r.measured << loc_.x_m, loc_.y_m, theta, loc_.vx_mps, loc_.vy_mps, loc_.omega_radps;
-  r.ref = trajectory_.sample(r.t_s);
+  if (r.k == 0) {
+    governor_.reset();
+    actuation_ = control::Actuation<double>{};
+    actuation_.bounded = config_.motor.enabled;
+  }
+  if (governor_.enabled()) {
+    const Eigen::Vector3d z = model::point_pose(vehicle_, r.measured);
+    r.s_s = governor_.state().s;
+    r.sdot = governor_.state().sdot;
+    r.ref = governor_.update(r.t_s, z.head<2>(), actuation_.limits);
+  } else {
+    r.s_s = r.t_s;
+    r.ref = trajectory_.sample(r.t_s);
+  }
 
   if (r.k >= config_.cycles) {
     r.final = true;
@@ -270,23 +291,27 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
     return;
   }
   if (r.k == 0) controller_.reset(r.ref, r.measured);
-  r.control = controller_.step(r.ref, r.measured, T_s);
-  const model::WheelTorques<double> wt = model::side_forces_to_wheel_torques(
-      vehicle_, model::inputs_to_side_forces(vehicle_, r.control.u[0], r.control.u[1]));  // eq. (9)
-  double torque[canopen::kWheelCount], rated[canopen::kWheelCount];
+  r.control = controller_.step(r.ref, r.measured, T_s, actuation_);
+
+  // u -> wheel torques within the envelope at the reported wheel speeds and 0x6072 (eq. 9).
+  double rated[canopen::kWheelCount], speed[canopen::kWheelCount], cap[canopen::kWheelCount];
   for (int w = 0; w < canopen::kWheelCount; ++w) {
     rated[w] = startup_.rated_torque_nm(w);
-    const double limit = static_cast<double>(config_.startup.max_torque_permille) * 1e-3 * rated[w];
-    torque[w] = wt.nm[w];
-    if (torque[w] > limit) {
-      torque[w] = limit;
-      r.torque_clamped = true;
-    } else if (torque[w] < -limit) {
-      torque[w] = -limit;
-      r.torque_clamped = true;
-    }
+    cap[w] = static_cast<double>(config_.startup.max_torque_permille) * 1e-3 * rated[w];
+    speed[w] = drive_fb_[w].velocity_radps;
   }
+  const control::Allocation<double> a = control::allocate(
+      vehicle_, control::wheel_bounds(config_.motor, speed, cap), r.control.u[0], r.control.u[1], config_.allocation);
+  double torque[canopen::kWheelCount];
+  for (int w = 0; w < canopen::kWheelCount; ++w) torque[w] = a.torque.nm[w];
+  r.u_achieved = a.u;
+  r.limits = a.limits;
+  r.torque_clamped = a.limits.any();
   if (r.torque_clamped) ++counters_.torque_clamps;
+  actuation_.valid = true;
+  actuation_.u_commanded = r.control.u;
+  actuation_.u_achieved = a.u;
+  actuation_.limits = a.limits;
   const hal::CanFrame f = canopen::encode_torque_targets(layout, torque, rated, &r.torque_saturated);
   tx_.send(f, sync_.next_due_us());  // stale once the next SYNC is due
   ++counters_.targets_sent;

@@ -7,8 +7,10 @@
 //     localization TPDO1/2 (X, Y, theta, vx, vy, omega) that answer the current SYNC; theta is unwrapped;
 //   - on complete feedback of SYNC k (k counted from the run start, the first SYNC at which all four
 //     drives report operation enabled, docs/timing.md): reference = trajectory.sample(t_k), t_k = k T,
-//     u = controller.step(ref, measured, T), u -> side forces -> wheel torques (eq. 9, model/input_map),
-//     clamped to 0x6072, encoded in the shared target RPDO 0x200 and sent with the next SYNC's due time
+//     with the reference time governor (control/reference_governor.hpp, when enabled) the reference is
+//     p_r(s) time-scaled instead; u = controller.step(ref, measured, T, actuation of the previous cycle),
+//     u allocated to the four wheel torques within the envelope at the drives' reported wheel speeds and
+//     0x6072 (control/wheel_allocation.hpp, eq. 9), encoded in the shared target RPDO 0x200 and sent with the next SYNC's due time
 //     as its transmit deadline (the targets are stale after it); the SYNC's own deadline is the grid
 //     time after it (canopen::SyncProducer); start-up and stop frames have none;
 //   - after `cycles` periods logs the final state (controller evaluated, not stepped), sends zero
@@ -36,9 +38,13 @@
 #include "canopen/robot_bus_layout.hpp"
 #include "canopen/startup_sequencer.hpp"
 #include "config/config_error.hpp"
+#include "control/actuation.hpp"
+#include "control/reference_governor.hpp"
 #include "control/tracking_controller.hpp"
+#include "control/wheel_allocation.hpp"
 #include "hal/can_bus.hpp"
 #include "model/input_map.hpp"
+#include "model/motor_envelope.hpp"
 #include "model/vehicle_params.hpp"
 #include "trajectory/any_trajectory.hpp"
 
@@ -51,8 +57,25 @@ struct ControlNodeConfig {
   /// Real-time: the cycle's feedback is late when it completes more than this after the SYNC.
   std::uint32_t feedback_deadline_us = 1000;
   std::uint32_t max_missing_cycles = 3;  ///< consecutive cycles without complete feedback -> failed
+  /// The envelope the allocation plans within (besides 0x6072); disabled by default: 0x6072 only.
+  model::MotorEnvelope<double> motor = disabled_motor();
+  control::AllocationConfig<double> allocation{};  ///< the priority when u_d lies outside the envelope
+  /// The reference time governor; off by default (the robot configuration turns it on, app/robot_config.hpp).
+  control::GovernorConfig<double> governor = disabled_governor();
+  control::GovernorEnvelope<double> governor_envelope{};  ///< what its feed-forward cap knows of the vehicle
 
   config::ConfigError check() const;
+
+  static model::MotorEnvelope<double> disabled_motor() {
+    model::MotorEnvelope<double> m;
+    m.enabled = false;
+    return m;
+  }
+  static control::GovernorConfig<double> disabled_governor() {
+    control::GovernorConfig<double> g;
+    g.enabled = false;
+    return g;
+  }
 };
 
 enum class NodePhase : std::uint8_t { kIdle = 0, kStartup, kRunning, kFinished, kFailed };
@@ -74,11 +97,16 @@ struct CycleRecord {
   model::StateVector<double> measured = model::StateVector<double>::Zero();  ///< decoded from the bus
   control::ControlOutput<double> control;
   model::WheelTorques<double> torque_command{{0, 0, 0, 0}};  ///< as sent: decoded back from the frame [N m]
-  bool torque_clamped = false;    ///< a wheel torque hit the 0x6072 limit
+  bool torque_clamped = false;    ///< the allocation could not follow u in some direction (limits.any())
   bool torque_saturated = false;  ///< a value saturated the INTEGER16 on the wire
   std::uint8_t feedback = 0;      ///< feedback_bit mask received for this SYNC
   bool late = false;              ///< feedback completed after feedback_deadline_us
   std::uint16_t statusword[canopen::kWheelCount] = {0, 0, 0, 0};
+  // The envelope (docs/envelope.md).
+  double s_s = 0.0;     ///< reference time s of ref (= t_s without the governor) [s]
+  double sdot = 1.0;    ///< its rate
+  Eigen::Vector2d u_achieved = Eigen::Vector2d::Zero();  ///< (F1, F2) of the allocated torques
+  control::LimitFlags limits;  ///< the directions the allocation could not follow
 };
 
 class CycleObserver {
@@ -96,7 +124,7 @@ struct NodeCounters {
   std::uint64_t missing_feedback = 0;  ///< SYNC periods that ended without complete feedback
   std::uint64_t emcy = 0;              ///< EMCY frames received from watched nodes
   std::uint64_t heartbeat_timeouts = 0;
-  std::uint64_t torque_clamps = 0;     ///< cycles with a clamped wheel torque
+  std::uint64_t torque_clamps = 0;     ///< cycles whose allocation could not follow u (a limit flag set)
   std::uint64_t targets_sent = 0;      ///< target frames offered in control cycles (not the stop's zero targets)
   std::uint64_t tx_refused = 0;        ///< frames of the node the sink refused (deadline passed, bus-off, queue full)
   std::uint64_t error_passive = 0;     ///< times the CAN controller entered error-passive
@@ -142,6 +170,7 @@ class ControlNode {
   const ControlNodeConfig& config() const { return config_; }
   const NodeCounters& counters() const { return counters_; }
   const canopen::StartupSequencer& startup() const { return startup_; }
+  const control::ReferenceGovernor<double>& governor() const { return governor_; }
   const canopen::SyncProducer& sync() const { return sync_; }
   std::uint64_t last_sync_us() const { return last_sync_us_; }   ///< time of the last SYNC sent
   std::uint64_t last_targets_us() const { return last_targets_us_; }  ///< time the last targets were sent
@@ -184,6 +213,8 @@ class ControlNode {
   canopen::HeartbeatConsumer<canopen::kWheelCount + 1> heartbeat_;
   canopen::EmcyConsumer<canopen::kWheelCount + 1> emcy_;
   canopen::ThetaUnwrapper theta_;
+  control::ReferenceGovernor<double> governor_;
+  control::Actuation<double> actuation_;  ///< the previous cycle's allocation, for the controller and the governor
 
   NodePhase phase_ = NodePhase::kIdle;
   hal::CanBusState bus_state_ = hal::CanBusState::kErrorActive;

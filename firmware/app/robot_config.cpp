@@ -56,15 +56,19 @@ ControlNodeConfig control_node_config(const RobotConfig& robot) {
   c.startup.boot_up_timeout_us = std::uint64_t{robot.supervisor.boot_up_timeout_ms} * 1000u;
   c.startup.sdo_timeout_us = std::uint64_t{robot.supervisor.sdo_timeout_ms} * 1000u;
   c.startup.enable_timeout_us = std::uint64_t{robot.supervisor.enable_timeout_ms} * 1000u;
-  const model::MotorEnvelope<double>& m = robot.motor;
-  c.startup.max_torque_permille =
-      m.enabled ? static_cast<std::uint16_t>(std::llround(1000.0 * m.peak_torque_nm / m.rated_torque_nm))
-                : std::uint16_t{32767};
+  c.startup.max_torque_permille = robot.motor.max_torque_permille();  // 0x6072 from the envelope model
   c.period_us = robot.timing.period_us();
   c.cycles = static_cast<std::uint64_t>(std::llround(robot.duration_s / (static_cast<double>(c.period_us) * 1e-6)));
   c.feedback_deadline_us = static_cast<std::uint32_t>(
       std::floor(static_cast<double>(c.period_us) * robot.supervisor.feedback_deadline_periods));
   c.max_missing_cycles = robot.supervisor.max_missing_cycles;
+  c.motor = robot.motor;
+  c.allocation = robot.allocation;
+  c.governor = robot.governor;
+  // Without motor limits every reference is within reach: the governor has nothing to do, s = t.
+  c.governor.enabled = robot.governor.enabled && robot.motor.enabled;
+  c.governor_envelope =
+      control::GovernorEnvelope<double>::of(robot.vehicle, robot.motor, robot.estimates.mu);
   return c;
 }
 

@@ -7,6 +7,8 @@
 //   estimates          the controllers' friction estimates
 //   motor              the drives' torque envelope and whether it applies (model/motor_envelope.hpp)
 //   controllers        which controller runs and the gains of all three (control/controllers_config.hpp)
+//   allocation         how u is allocated to the wheels when it lies outside the envelope (control/wheel_allocation.hpp)
+//   governor           the reference time governor of firmware mode (control/reference_governor.hpp)
 //   trajectory         the reference (trajectory/trajectory_config.hpp)
 //   timing             control rate, actuation delay
 //   can                interface, bit rate, node IDs, heartbeat producer time
@@ -24,6 +26,8 @@
 #include "config/param_table.hpp"
 #include "control/controller_model.hpp"
 #include "control/controllers_config.hpp"
+#include "control/reference_governor.hpp"
+#include "control/wheel_allocation.hpp"
 #include "model/motor_envelope.hpp"
 #include "model/vehicle_params.hpp"
 #include "trajectory/trajectory_config.hpp"
@@ -87,6 +91,8 @@ struct RobotConfig {
   model::FrictionCoefficients<double> estimates{};  ///< mu_hat, fr_hat, beta_hat of every controller
   model::MotorEnvelope<double> motor{};
   control::ControllersConfig<double> controllers{};
+  control::AllocationConfig<double> allocation{};
+  control::GovernorConfig<double> governor{};
   trajectory::TrajectoryConfig<double> trajectory{};
   RobotTiming timing{};
   CanConfig can{};
@@ -106,7 +112,9 @@ struct RobotConfig {
 /// The bus: node IDs, heartbeat times, actuation delay; COB-IDs and PDO schedule are the layout's defaults.
 canopen::RobotBusLayout bus_layout(const RobotConfig& robot);
 /// The control node: T, K = duration / T cycles, 0x6072 = peak / rated torque (per mille) when the motor limits
-/// are enabled, else 32767 (the INTEGER16 range of 0x6071: no limit but the wire's), the supervision limits.
+/// are enabled, else 32767 (the INTEGER16 range of 0x6071: no limit but the wire's), the supervision limits, the
+/// envelope and priority of the allocation, the governor (with the envelope its cap needs: motors, mu_hat; off
+/// without motor limits, where it has nothing to do).
 ControlNodeConfig control_node_config(const RobotConfig& robot);
 /// CSV rows every n-th cycle: log_period / T, at least 1.
 std::uint64_t log_every_cycles(const RobotConfig& robot);
@@ -174,6 +182,10 @@ inline constexpr config::Param kRobotParams[] = {
     config::section<&RobotConfig::estimates>("estimates", "the controllers' friction estimates mu_hat, fr_hat, beta_hat"),
     config::section<&RobotConfig::motor>("motor", "the drives' torque envelope (docs/motor-model.md)"),
     config::section<&RobotConfig::controllers>("controllers", "the controller that runs and the gains of all three"),
+    config::section<&RobotConfig::allocation>("allocation",
+                                              "u to the wheel torques within the envelope (docs/envelope.md)"),
+    config::section<&RobotConfig::governor>("governor",
+                                            "the reference time governor of firmware mode (docs/envelope.md)"),
     config::section<&RobotConfig::trajectory>("trajectory", "the reference (docs/trajectories.md)").as_required(),
     config::section<&RobotConfig::timing>("timing", "control rate and actuation delay (docs/timing.md)"),
     config::section<&RobotConfig::can>("can", "the CAN bus and its nodes (docs/can-protocol.md)"),

@@ -39,6 +39,11 @@
 // are the better-informed choice, but the Lyapunov argument does not cover it (the term -ey*(vy + d0
 // omega) of V1_dot and the yaw row of (4) are not matched).
 //
+// Saturation (firmware mode, docs/envelope.md): while the previous step's allocation limited u in any direction,
+// the velocity errors ev, ew are no longer the ones the law's u would produce, and the gradient law would adapt
+// (fr_hat, mu_hat) to explain the actuators' shortfall as friction. evaluate_actuated() freezes the adaptation
+// (fr_hat_dot = mu_hat_dot = 0) while act.saturated(); the projection onto the box stays.
+//
 // Controller state x_c = (fr_hat, mu_hat); beta_hat is the model's estimate and is not adapted.
 // Diagnostics: e = (ev, ew, vy + d0 omega), i.e. (vx - v_c, omega - omega_c, vy - vyd) with the
 // lateral velocity vyd = -d0 omega the design constraint demands; e3 is the sideways slip velocity of
@@ -214,6 +219,12 @@ class BacksteppingController final : public TrackingController<S> {
 
   ControlOutput<S> evaluate(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
                             const State& xc, State* xc_dot) const override {
+    return evaluate_actuated(ref, x, xc, xc_dot, Actuation<S>{});
+  }
+
+  /// The law; the adaptation frozen while the previous step was saturated (the file comment).
+  ControlOutput<S> evaluate_actuated(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
+                                     const State& xc, State* xc_dot, const Actuation<S>& act) const override {
     using math::sin;
     using model::kOmega;
     using model::kVx;
@@ -247,6 +258,10 @@ class BacksteppingController final : public TrackingController<S> {
     S mu_dot = -gains_.k7 * ew * phi_yaw_mu / M;
     fr_dot = project_rate(fr_hat, fr_dot, gains_.fr_min, gains_.fr_max);
     mu_dot = project_rate(mu_hat, mu_dot, gains_.mu_min, gains_.mu_max);
+    if (act.saturated()) {  // the actuators did not follow u: no adaptation on that evidence
+      fr_dot = S(0);
+      mu_dot = S(0);
+    }
 
     const bool finite = math::isfinite(out.u[0]) && math::isfinite(out.u[1]) && math::isfinite(fr_dot) &&
                         math::isfinite(mu_dot);

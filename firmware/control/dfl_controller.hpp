@@ -36,6 +36,13 @@
 // the reference's acceleration of z projected on the heading, xi(0) = (cos th, sin th) . z''_d(0),
 // so that a run started on the reference has zero e''(0).
 //
+// Saturation (firmware mode, docs/envelope.md): xi is the longitudinal acceleration the law believes it
+// commands, and it enters the feedback through z'' = R(th) (xi, vx omega). When the allocation delivers less F1
+// than asked, the robot accelerates by xi* = xi + (F1_achieved - F1_commanded) / m, not by xi. condition() does
+// the back-calculation: before each step xi is moved by that difference, so the integrator carries the achieved
+// acceleration (plus this step's a1 T) and cannot wind up in a saturated direction, and the error e'' it feeds
+// back is the one of the actual motion. Without saturation the correction is zero (and paper mode has none).
+//
 // Diagnostics: ControlOutput::e, y and eta are IOL quantities without a DFL counterpart and are NaN;
 // det_kg carries the determinant of the DFL decoupling matrix actually inverted, i.e. the (floored)
 // vx used in the division [m/s]. dfl_output_error() exposes (e, e', e'').
@@ -160,6 +167,12 @@ class DflController final : public TrackingController<S> {
     const S th = x[model::kTheta];
     xc[0] = math::cos(th) * ref.ddp[0] + math::sin(th) * ref.ddp[1];
     return xc;
+  }
+
+  /// Back-calculation of xi from the achieved F1 of the previous step (the file comment).
+  void condition(State& xc, const Actuation<S>& act) const override {
+    if (!act.valid) return;
+    xc[0] += (act.u_achieved[0] - act.u_commanded[0]) / model_.vehicle.mass_kg;
   }
 
   ControlOutput<S> evaluate(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,

@@ -10,6 +10,15 @@
 // R*(theta) (vx, vy + d0 omega, omega). With PointKinematics::kPaper (default) the controller uses
 // the paper's relation, both to invert (15) and to compute v_d_dot; with kExact it uses the exact
 // one, so that v_d_dot is the true derivative of v_d and (26) holds exactly on the nominal model.
+//
+// Outer-loop limits (firmware mode with the motor limits on, Actuation::bounded; docs/envelope.md). Under
+// saturation (26) becomes y_dot = -K0 y + K G (u_achieved - u_commanded): y no longer decays, the pose error grows,
+// and through (15) a large p~ asks for a large v_d whose derivative asks for still more force -- a positive
+// feedback through the outer loop. With the limits, the correction c = Kp p~ of (15) passes through a smooth
+// saturation, sigma(c) = c / sqrt(1 + |c|^2 / L^2) on its position part (L = correction_limit_mps, radially) and
+// on its heading part (L = correction_limit_radps), so that |v_d - R*^T p_r_dot| stays bounded by the limits
+// whatever the error; v_d_dot is the exact derivative of the limited expression. In paper mode, and with the
+// motor limits off, the law is (15) as published.
 #pragma once
 
 #include <cstdint>
@@ -39,6 +48,10 @@ struct IolGains {
   /// kSingularGain. With the structure (42) the bracket is k11 k22 + k12^2 > 0 by construction.
   S det_min = S(1e-9);
   PointKinematics kinematics = PointKinematics::kPaper;
+  /// Outer-loop limits, applied only while the actuators are bounded (firmware mode, motor limits on): the
+  /// largest position correction |Kp p~|_xy [m/s] and heading correction |Kp p~|_theta [rad/s] of (15).
+  S correction_limit_mps = S(1);
+  S correction_limit_radps = S(1);
 
   /// The file keys (controllers.iol.*), units and ranges.
   static constexpr const config::ParamTable& params();
@@ -48,7 +61,7 @@ struct IolGains {
   template <class T>
   IolGains<T> cast() const {
     return {Kp.template cast<T>(), K0.template cast<T>(), T(k11), T(k12), T(k22), T(alpha1), T(alpha2), T(det_min),
-            kinematics};
+            kinematics, T(correction_limit_mps), T(correction_limit_radps)};
   }
 };
 
@@ -86,6 +99,12 @@ inline constexpr config::Param kIolParams[] = {
                                           "smallest |k11 k22 - k12 k21| accepted by (27); below it u = 0"),
     config::choice<&IolGains<S>::kinematics>("kinematics", kPointKinematicsNames,
                                              "p_dot = R* v as (17) writes it (paper), or the exact velocity of z"),
+    config::number<&IolGains<S>::correction_limit_mps>(
+        "correction_limit_mps", "m/s", "> 0",
+        "firmware mode with motor limits: smooth bound on the position correction |Kp p~| of (15)"),
+    config::number<&IolGains<S>::correction_limit_radps>(
+        "correction_limit_radps", "rad/s", "> 0",
+        "firmware mode with motor limits: smooth bound on the heading correction of (15)"),
 };
 
 template <class S>
@@ -134,10 +153,32 @@ struct OuterLoopOutput {
   math::Vec3<S> vd_dot;    ///< its time derivative
 };
 
-/// Outer kinematic loop (15) and the derivative of v_d given below (18).
+/// Bounds of the outer loop's correction Kp p~ (active only while the actuators are bounded).
+template <class S>
+struct OuterLoopLimits {
+  bool active = false;
+  S position_mps = S(1);   ///< L of the position part
+  S heading_radps = S(1);  ///< L of the heading part
+};
+
+/// The smooth saturation sigma(c) = c / sqrt(1 + |c|^2 / L^2) of an N-vector (N = 2: the position part, radially;
+/// N = 1: the heading) and its time derivative for c_dot:
+///   sigma_dot = (c_dot - c (c . c_dot) / (L^2 + |c|^2)) / sqrt(1 + |c|^2 / L^2).
+template <class S, int N>
+void smooth_saturation(const Eigen::Matrix<S, N, 1>& c, const Eigen::Matrix<S, N, 1>& c_dot, S L,
+                       Eigen::Matrix<S, N, 1>& sigma, Eigen::Matrix<S, N, 1>& sigma_dot) {
+  const S c2 = c.squaredNorm();
+  const S q = math::sqrt(S(1) + c2 / (L * L));
+  sigma = c / q;
+  sigma_dot = (c_dot - c * (c.dot(c_dot) / (L * L + c2))) / q;
+}
+
+/// Outer kinematic loop (15) and the derivative of v_d given below (18); with active limits the correction
+/// Kp p~ passes through smooth_saturation() (the file comment).
 template <class S>
 OuterLoopOutput<S> iol_outer_loop(const model::VehicleParams<S>& vp, const math::Mat3<S>& Kp, PointKinematics kin,
-                                  const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x) {
+                                  const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
+                                  const OuterLoopLimits<S>& limits = OuterLoopLimits<S>{}) {
   using model::kOmega;
   using model::kTheta;
   using model::kVx;
@@ -149,11 +190,25 @@ OuterLoopOutput<S> iol_outer_loop(const model::VehicleParams<S>& vp, const math:
   OuterLoopOutput<S> o;
   o.p_tilde = model::point_pose(vp, x) - ref.p;                                  // eq. (8)
   const math::Mat3<S> Rs = math::rotation_star(theta);
-  const math::Vec3<S> rhs = ref.dp - Kp * o.p_tilde;
-  const math::Vec3<S> w = Rs.transpose() * rhs;                                  // eq. (15)
   const math::Vec3<S> body_rate(x[kVx], x[kVy] + lateral_extra, omega);
   const math::Vec3<S> p_tilde_dot = Rs * body_rate - ref.dp;                     // (17) with the chosen kinematics
-  const math::Vec3<S> w_dot = Rs.transpose() * (ref.ddp - Kp * p_tilde_dot)      // derivative of (15)
+  math::Vec3<S> rhs, rhs_dot;
+  if (!limits.active) {
+    rhs = ref.dp - Kp * o.p_tilde;
+    rhs_dot = ref.ddp - Kp * p_tilde_dot;
+  } else {
+    // (15) with the correction c = Kp p~ smoothly saturated, and the exact derivative of that expression.
+    const math::Vec3<S> c = Kp * o.p_tilde;
+    const math::Vec3<S> c_dot = Kp * p_tilde_dot;
+    math::Vec2<S> sxy, sxy_dot;
+    smooth_saturation<S, 2>(c.template head<2>(), c_dot.template head<2>(), limits.position_mps, sxy, sxy_dot);
+    Eigen::Matrix<S, 1, 1> sth, sth_dot;
+    smooth_saturation<S, 1>(c.template tail<1>(), c_dot.template tail<1>(), limits.heading_radps, sth, sth_dot);
+    rhs << ref.dp[0] - sxy[0], ref.dp[1] - sxy[1], ref.dp[2] - sth[0];
+    rhs_dot << ref.ddp[0] - sxy_dot[0], ref.ddp[1] - sxy_dot[1], ref.ddp[2] - sth_dot[0];
+  }
+  const math::Vec3<S> w = Rs.transpose() * rhs;                                  // eq. (15)
+  const math::Vec3<S> w_dot = Rs.transpose() * rhs_dot                           // derivative of (15)
                               + math::rotation_star_inverse_rate(theta, omega) * rhs;
   o.vd = w;
   o.vd_dot = w_dot;
@@ -179,7 +234,14 @@ class IolController final : public TrackingController<S> {
   const ControllerModel<S>& model() const { return model_; }
 
   ControlOutput<S> evaluate(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
-                            const State& /*xc*/, State* xc_dot) const override {
+                            const State& xc, State* xc_dot) const override {
+    return evaluate_actuated(ref, x, xc, xc_dot, Actuation<S>{});
+  }
+
+  /// (15), (20)-(25); while act.bounded the outer loop's correction is limited (the file comment). The IOL has
+  /// no state to condition.
+  ControlOutput<S> evaluate_actuated(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
+                                     const State& /*xc*/, State* xc_dot, const Actuation<S>& act) const override {
     using model::kOmega;
     using model::kVx;
     using model::kVy;
@@ -189,7 +251,8 @@ class IolController final : public TrackingController<S> {
     const S m = vp.mass_kg;
     const S J = vp.inertia_kgm2;
 
-    const OuterLoopOutput<S> ol = iol_outer_loop(vp, gains_.Kp, gains_.kinematics, ref, x);
+    const OuterLoopLimits<S> limits{act.bounded, gains_.correction_limit_mps, gains_.correction_limit_radps};
+    const OuterLoopOutput<S> ol = iol_outer_loop(vp, gains_.Kp, gains_.kinematics, ref, x, limits);
     const S vxd = ol.vd[0], vyd = ol.vd[1], wd = ol.vd[2];
     const S vxd_dot = ol.vd_dot[0], vyd_dot = ol.vd_dot[1], wd_dot = ol.vd_dot[2];
     const S vx = x[kVx], vy = x[kVy], w = x[kOmega];

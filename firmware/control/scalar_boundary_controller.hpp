@@ -35,20 +35,32 @@ class ScalarBoundaryController final : public TrackingController<double> {
 
   ControlOutput<double> evaluate(const trajectory::ReferenceSample<double>& ref, const model::StateVector<double>& x,
                                  const State& xc, State* xc_dot) const override {
+    return evaluate_actuated(ref, x, xc, xc_dot, Actuation<double>{});
+  }
+
+  ControlOutput<double> evaluate_actuated(const trajectory::ReferenceSample<double>& ref,
+                                          const model::StateVector<double>& x, const State& xc, State* xc_dot,
+                                          const Actuation<double>& act) const override {
     const std::uint32_t before = inner_events().total();
     InnerState dot = InnerState::Zero();
-    ControlOutput<S> out =
-        inner_.evaluate_counted(to_inner(ref), to_inner(x), to_inner(xc), xc_dot != nullptr ? &dot : nullptr);
+    ControlOutput<S> out = inner_.evaluate_counted(to_inner(ref), to_inner(x), to_inner(xc),
+                                                   xc_dot != nullptr ? &dot : nullptr, to_inner(act));
     if (inner_events().total() != before) TrackingController<S>::mark_saturated(out);
     if (xc_dot != nullptr) *xc_dot = dot.template cast<double>();
     return to_outer(out);
   }
 
+  void condition(State& xc, const Actuation<double>& act) const override {
+    InnerState q = to_inner(xc);
+    inner_.condition(q, to_inner(act));
+    xc = q.template cast<double>();
+  }
+
   ControlOutput<double> step(const trajectory::ReferenceSample<double>& ref, const model::StateVector<double>& x,
-                             double dt_s) override {
+                             double dt_s, const Actuation<double>& act = Actuation<double>{}) override {
     const std::uint32_t before = inner_events().total();
     InnerState xc = to_inner(xc_);
-    ControlOutput<S> out = inner_.advance(xc, to_inner(ref), to_inner(x), to_inner_scalar(dt_s));
+    ControlOutput<S> out = inner_.advance(xc, to_inner(ref), to_inner(x), to_inner_scalar(dt_s), to_inner(act));
     if (inner_events().total() != before) TrackingController<S>::mark_saturated(out);
     xc_ = xc.template cast<double>();
     return to_outer(out);
@@ -73,6 +85,11 @@ class ScalarBoundaryController final : public TrackingController<double> {
   Eigen::Matrix<S, N, 1> to_inner(const Eigen::Matrix<double, N, 1>& v) const {
     const math::ArithmeticScope<S> scope(inner_events_sink());
     return v.template cast<S>();
+  }
+
+  Actuation<S> to_inner(const Actuation<double>& a) const {
+    const math::ArithmeticScope<S> scope(inner_events_sink());
+    return a.template cast<S>();
   }
 
   S to_inner_scalar(double v) const {

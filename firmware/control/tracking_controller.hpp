@@ -7,6 +7,12 @@
 // Runge-Kutta stage). step() is the firmware's entry: it evaluates with the controller's own state
 // and advances that state over one control period. Neither allocates, locks, logs or throws.
 //
+// Actuation. In firmware mode the step is told what the actuators did with the previous output (the achieved u
+// and the limit flags of the wheel allocation, control/actuation.hpp): condition() adjusts the controller state
+// to it before the evaluation (the DFL integrator's back-calculation), evaluate_actuated() may use it (the
+// substitute's adaptation freezes while saturated, the IOL's outer-loop limits apply while the actuators are
+// bounded). Without it (paper mode, Actuation{}) every law is the published one (docs/envelope.md).
+//
 // Arithmetic events. Each instance owns the counters of what its scalar's arithmetic ran into
 // (saturations, divisions by zero, domain errors: math/arithmetic_events.hpp; always zero for double and
 // float). step() and evaluate_counted() activate them around the evaluation, and report a step whose
@@ -18,6 +24,7 @@
 
 #include <Eigen/Core>
 
+#include "control/actuation.hpp"
 #include "math/arithmetic_events.hpp"
 #include "math/scalar_math.hpp"
 #include "model/vehicle_state.hpp"
@@ -76,9 +83,22 @@ class TrackingController {
   /// Number of entries of x_c in use (0..kMaxControllerStates).
   virtual int state_dim() const = 0;
 
-  /// Output and state derivative at x_c = xc; xc_dot may be null.
+  /// Output and state derivative at x_c = xc; xc_dot may be null. The law without actuation knowledge.
   virtual ControlOutput<S> evaluate(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
                                     const State& xc, State* xc_dot) const = 0;
+
+  /// evaluate() knowing what the actuators did in the previous step; evaluate() itself by default, and for every
+  /// law when act is Actuation{} (bounded and valid false).
+  virtual ControlOutput<S> evaluate_actuated(const trajectory::ReferenceSample<S>& ref,
+                                             const model::StateVector<S>& x, const State& xc, State* xc_dot,
+                                             const Actuation<S>& act) const {
+    (void)act;
+    return evaluate(ref, x, xc, xc_dot);
+  }
+
+  /// Conditions x_c on the previous step's actuation before the step's evaluation (anti-windup); identity by
+  /// default and when act.valid is false.
+  virtual void condition(State& /*xc*/, const Actuation<S>& /*act*/) const {}
 
   /// Projects x_c back onto its admissible set after an integration step (parameter projection of
   /// adaptive laws); identity by default.
@@ -94,36 +114,39 @@ class TrackingController {
 
   void reset(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x) { xc_ = initial_state(ref, x); }
 
-  /// evaluate() with this instance's arithmetic counters active; kSaturated when they moved.
+  /// evaluate_actuated() with this instance's arithmetic counters active; kSaturated when they moved.
   ControlOutput<S> evaluate_counted(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
-                                    const State& xc, State* xc_dot) const {
+                                    const State& xc, State* xc_dot, const Actuation<S>& act = Actuation<S>{}) const {
     const std::uint32_t before = events_.total();
     ControlOutput<S> out;
     {
       const math::ArithmeticScope<S> scope(events_);
-      out = evaluate(ref, x, xc, xc_dot);
+      out = evaluate_actuated(ref, x, xc, xc_dot, act);
     }
     if (events_.total() != before) mark_saturated(out);
     return out;
   }
 
-  /// Firmware step: output at the current state, then x_c advanced over dt_s (forward Euler and projection),
-  /// all with this instance's arithmetic counters active. Virtual so that an adapter across scalar types
-  /// (control/scalar_boundary_controller.hpp) integrates in its inner controller's scalar.
-  virtual ControlOutput<S> step(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x, S dt_s) {
-    return advance(xc_, ref, x, dt_s);
+  /// Firmware step: x_c conditioned on the previous step's actuation, output at that state, then x_c advanced
+  /// over dt_s (forward Euler and projection), all with this instance's arithmetic counters active. Virtual so
+  /// that an adapter across scalar types (control/scalar_boundary_controller.hpp) integrates in its inner
+  /// controller's scalar.
+  virtual ControlOutput<S> step(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x, S dt_s,
+                                const Actuation<S>& act = Actuation<S>{}) {
+    return advance(xc_, ref, x, dt_s, act);
   }
 
-  /// The step from an explicit controller state: output at xc, then xc advanced over dt_s (forward Euler and
-  /// projection), counted like step(). step() is advance() on the instance's own state.
+  /// The step from an explicit controller state: x_c conditioned (condition()), output at it, then advanced over
+  /// dt_s (forward Euler and projection), counted like step(). step() is advance() on the instance's own state.
   ControlOutput<S> advance(State& xc, const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
-                           S dt_s) const {
+                           S dt_s, const Actuation<S>& act = Actuation<S>{}) const {
     const std::uint32_t before = events_.total();
     ControlOutput<S> out;
     {
       const math::ArithmeticScope<S> scope(events_);
+      if (act.valid) condition(xc, act);
       State xc_dot = State::Zero();
-      out = evaluate(ref, x, xc, &xc_dot);
+      out = evaluate_actuated(ref, x, xc, &xc_dot, act);
       xc += dt_s * xc_dot;
       project(xc);
     }

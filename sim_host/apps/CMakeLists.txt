@@ -1,6 +1,6 @@
 add_library(skid_apps_common STATIC run_outputs.cpp paper_tables.cpp config_doc.cpp)
 target_include_directories(skid_apps_common PUBLIC ${PROJECT_SOURCE_DIR}/sim_host)
-target_link_libraries(skid_apps_common PUBLIC skid_io skid_sim PRIVATE skid_warnings)
+target_link_libraries(skid_apps_common PUBLIC skid_io skid_sim skid_check PRIVATE skid_warnings)
 
 find_package(Threads REQUIRED)
 add_executable(skid-sim skid_sim_main.cpp)

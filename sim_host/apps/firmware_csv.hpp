@@ -13,7 +13,7 @@ class PlantCsvObserver final : public emu::PlantObserver {
  public:
   explicit PlantCsvObserver(csv::File& f) : f_(f) {}
   void on_plant_sample(const emu::PlantSample& s) override {
-    write_plant_row(f_, s.t_s, s.truth, s.p_tilde, s.torque_applied, s.u_applied, s.friction);
+    write_plant_row(f_, s.t_s, s.truth, s.p_tilde, s.torque_applied, s.u_applied, s.friction, s.path_distance_m);
   }
 
  private:

@@ -1,6 +1,7 @@
 // skid-sim: runs scenarios on the simulated plant and reproduces the paper's comparison.
 //
 //   skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware] [--out DIR] [--plot]
+//   skid-sim check SCENARIO_FILE                      the reference against the vehicle's envelope (docs/envelope.md)
 //   skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]
 //   skid-sim robot-config SCENARIO_FILE [--out FILE]   the scenario's robot file (for skid-fw), to stdout without --out
 //   skid-sim config-doc --check|--write MARKDOWN...    the docs' reference tables from the parameter tables
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "apps/config_doc.hpp"
+#include "check/reference_check.hpp"
 #include "apps/paper_tables.hpp"
 #include "apps/run_outputs.hpp"
 #include "config_file/robot_file.hpp"
@@ -38,6 +41,7 @@ constexpr const char* kUsage =
     "usage:\n"
     "  skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware]\n"
     "                             [--out DIR] [--plot]\n"
+    "  skid-sim check SCENARIO_FILE\n"
     "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
     "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n"
     "  skid-sim config-doc --check|--write MARKDOWN...\n";
@@ -88,6 +92,13 @@ void print_result(const skid::sim::NamedRun& r) {
                 x.rms[2], x.peak_abs_F1_n, x.peak_abs_F2_nm);
   else
     std::printf("STOPPED: %s\n", x.failure.c_str());
+  if (r.mode == Mode::kFirmware)
+    std::printf("%-41s reference time reached %.2f s (lag %.2f s, largest %.2f s)  RMS |z - z_r(t)| %.4f m  "
+                "path RMS %.4f m (max %.3f m)  saturated %.2f s  peak torque %.1f N m  max |omega| %.2f rad/s  "
+                "max wheel speed %.2f rad/s\n",
+                "", x.s_end_s, x.lag_end_s, x.max_lag_s, std::hypot(x.rms[0], x.rms[1]), x.path_rms_m,
+                x.max_path_distance_m, x.saturated_s, x.peak_torque_nm, x.max_abs_omega_radps,
+                x.max_wheel_speed_radps);
 }
 
 int run_plot(const std::string& out_dir, const std::vector<std::string>& csv_stems, const char* what) {
@@ -129,6 +140,13 @@ int cmd_run(int argc, char** argv) {
     return 2;
   }
   if (!make_output_dir(out)) return 1;
+  if (mode == "firmware") {
+    // The reference against the envelope first: a warning, not a refusal (docs/envelope.md).
+    const skid::sim::FeasibilityReport check = skid::sim::check_reference(sc);
+    if (!check.feasible())
+      std::printf("warning: %s: %s (skid-sim check %s for the table)\n", sc.robot.name, check.verdict().c_str(),
+                  file.c_str());
+  }
   int rc = 0;
   std::vector<std::string> stems;
   for (ControllerKind k : kinds) {
@@ -143,6 +161,27 @@ int cmd_run(int argc, char** argv) {
   }
   if (plot && run_plot(out, stems, "runs") != 0 && rc == 0) rc = 1;
   return rc;
+}
+
+int cmd_check(int argc, char** argv) {
+  std::string file;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
+    if (!file.empty()) return usage_error("more than one scenario file given");
+    file = a;
+  }
+  if (file.empty()) return usage_error("check needs a SCENARIO_FILE");
+  skid::sim::Scenario sc;
+  try {
+    sc = skid::sim::load_scenario(file);
+  } catch (const skid::sim::ScenarioError& e) {
+    std::fprintf(stderr, "skid-sim: %s\n", e.what());
+    return 2;
+  }
+  const skid::sim::FeasibilityReport r = skid::sim::check_reference(sc);
+  std::fputs(r.text().c_str(), stdout);
+  return 0;
 }
 
 int cmd_paper(int argc, char** argv) {
@@ -329,6 +368,7 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   try {
     if (cmd == "run") return cmd_run(argc - 2, argv + 2);
+    if (cmd == "check") return cmd_check(argc - 2, argv + 2);
     if (cmd == "paper") return cmd_paper(argc - 2, argv + 2);
     if (cmd == "robot-config") return cmd_robot_config(argc - 2, argv + 2);
     if (cmd == "config-doc") return cmd_config_doc(argc - 2, argv + 2);

@@ -11,6 +11,17 @@
 #include "model/rigid_body_dynamics.hpp"
 
 namespace skid::emu {
+namespace {
+
+/// The scenario was checked when it was read, its trajectory built once: a failure here is a caller's bug.
+const trajectory::AnyTrajectory<double>& init_trajectory(trajectory::AnyTrajectory<double>& traj,
+                                                         const sim::Scenario& sc) {
+  if (const config::ConfigError e = traj.init(sc.robot.trajectory); !e.ok())
+    throw std::invalid_argument(std::string("RobotEmulator: the scenario's trajectory is invalid: ") + e.field);
+  return traj;
+}
+
+}  // namespace
 
 RobotEmulator::RobotEmulator(const sim::Scenario& sc, const canopen::RobotBusLayout& layout, std::uint32_t period_us)
     : sc_(sc),
@@ -21,10 +32,9 @@ RobotEmulator::RobotEmulator(const sim::Scenario& sc, const canopen::RobotBusLay
       substeps_(static_cast<int>(std::llround(period_s_ / sc.timing.substep_s))),
       cycles_(static_cast<std::uint64_t>(std::llround(sc.robot.duration_s / period_s_))),
       log_every_(static_cast<std::uint64_t>(std::max<long long>(1, std::llround(sc.robot.output.log_period_s / period_s_)))),
-      acc_(sc.metrics.rms_window_s[0], sc.metrics.rms_window_s[1]) {
-  // The scenario was checked when it was read, its trajectory built once: a failure here is a caller's bug.
-  if (const config::ConfigError e = traj_.init(sc.robot.trajectory); !e.ok())
-    throw std::invalid_argument(std::string("RobotEmulator: the scenario's trajectory is invalid: ") + e.field);
+      acc_(sc.metrics.rms_window_s[0], sc.metrics.rms_window_s[1]),
+      path_(init_trajectory(traj_, sc), 0.0, sc.robot.duration_s),
+      path_acc_(sc.metrics.path_window_s[0], sc.metrics.path_window_s[1]) {
   for (int w = 0; w < canopen::kWheelCount; ++w)
     drive_[w] = std::make_unique<DriveEmulator>(layout.drive_node[w], sc.robot.motor.rated_torque_nm);
   loc_ = std::make_unique<LocalizationEmulator>(layout.localization_node);
@@ -78,7 +88,16 @@ void RobotEmulator::sample() {
   s.torque_applied = robot_.applied_torques();
   s.u_applied = robot_.applied_input();
   s.friction = plant_.friction_at(s.truth);
+  s.path_distance_m = path_distance_;
   observer_->on_plant_sample(s);
+}
+
+void RobotEmulator::track_path(double t_s) {
+  const Eigen::Vector3d z = model::point_pose(sc_.robot.vehicle, robot_.state());
+  path_distance_ = path_.distance(z.head<2>());
+  path_acc_.add(t_s, Eigen::Vector3d(path_distance_, 0.0, 0.0));
+  if (t_s >= sc_.metrics.path_window_s[0] && t_s <= sc_.metrics.path_window_s[1])
+    max_path_distance_m_ = std::max(max_path_distance_m_, path_distance_);
 }
 
 void RobotEmulator::on_sync(const canopen::SyncMessage& sync, canopen::FrameSink& sink) {
@@ -92,6 +111,7 @@ void RobotEmulator::on_sync(const canopen::SyncMessage& sync, canopen::FrameSink
       started_ = true;
       k_ = 0;
       fault = !track(0.0, robot_.state());
+      track_path(0.0);
       if (!fault) sample();
     }
   } else if (k_ < cycles_ && !diverged_) {
@@ -101,12 +121,17 @@ void RobotEmulator::on_sync(const canopen::SyncMessage& sync, canopen::FrameSink
     const double t_prev = static_cast<double>(k_) * period_s_;
     const double h = sc_.timing.substep_s;
     const bool ok = robot_.advance(substeps_, [&](double dt, const sim::State& x) {
-      (void)x;
       const std::array<double, 4> speed = robot_.wheel_speeds_radps();
-      for (int w = 0; w < canopen::kWheelCount; ++w) position_rad_[w] += speed[static_cast<std::size_t>(w)] * h;
+      for (int w = 0; w < canopen::kWheelCount; ++w) {
+        position_rad_[w] += speed[static_cast<std::size_t>(w)] * h;
+        max_wheel_speed_ = std::max(max_wheel_speed_, std::fabs(speed[static_cast<std::size_t>(w)]));
+        peak_torque_ = std::max(peak_torque_, std::fabs(robot_.applied_torques().nm[w]));
+      }
+      max_abs_omega_ = std::max(max_abs_omega_, std::fabs(x[model::kOmega]));
       return track(t_prev + dt, x);
     });
     ++k_;
+    track_path(static_cast<double>(k_) * period_s_);
     if (ok) sample();
     fault = !ok;
   }
@@ -139,6 +164,11 @@ EmulatorResult RobotEmulator::result() const {
   const Eigen::Vector3d rms = acc_.rms();
   for (int i = 0; i < 3; ++i) r.rms[i] = rms[i];
   r.rms_window_covered_s = acc_.covered_s();
+  r.path_rms_m = path_acc_.rms()[0];
+  r.max_path_distance_m = max_path_distance_m_;
+  r.max_abs_omega_radps = max_abs_omega_;
+  r.max_wheel_speed_radps = max_wheel_speed_;
+  r.peak_torque_nm = peak_torque_;
   return r;
 }
 

@@ -26,6 +26,7 @@
 #include "canopen/robot_bus_layout.hpp"
 #include "emu/drive_emulator.hpp"
 #include "emu/localization_emulator.hpp"
+#include "plant/reference_path.hpp"
 #include "plant/robot_plant.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/error_accumulator.hpp"
@@ -44,6 +45,7 @@ struct PlantSample {
   model::WheelTorques<double> torque_applied{{0, 0, 0, 0}};
   sim::Input u_applied = sim::Input::Zero();
   sim::FrictionAt friction{0, 0};
+  double path_distance_m = 0;  ///< distance from z to the reference path (plant/reference_path.hpp)
 };
 
 class PlantObserver {
@@ -62,6 +64,11 @@ struct EmulatorResult {
   double t_end_s = 0;
   double rms[3] = {0, 0, 0};
   double rms_window_covered_s = 0;
+  double path_rms_m = 0;             ///< RMS distance from z to the reference path over metrics.path_window_s
+  double max_path_distance_m = 0;    ///< over the same window
+  double max_abs_omega_radps = 0;    ///< largest |omega| after t = 0
+  double max_wheel_speed_radps = 0;  ///< largest |wheel speed| after t = 0
+  double peak_torque_nm = 0;         ///< largest |torque| a motor delivered
 };
 
 class RobotEmulator {
@@ -94,6 +101,7 @@ class RobotEmulator {
  private:
   void on_sync(const canopen::SyncMessage& sync, canopen::FrameSink& sink);
   bool track(double t_s, const sim::State& x);
+  void track_path(double t_s);
   void sample();
 
   sim::Scenario sc_;
@@ -118,6 +126,13 @@ class RobotEmulator {
   double t_end_s_ = 0;
   std::string failure_;
   sim::ErrorAccumulator acc_;
+  sim::ReferencePath path_;
+  sim::ErrorAccumulator path_acc_;  ///< the path distance in its first component
+  double path_distance_ = 0;
+  double max_path_distance_m_ = 0;
+  double max_abs_omega_ = 0;
+  double max_wheel_speed_ = 0;
+  double peak_torque_ = 0;
   double position_rad_[canopen::kWheelCount] = {0, 0, 0, 0};
 };
 

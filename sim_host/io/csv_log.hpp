@@ -15,8 +15,10 @@
 namespace skid::sim {
 
 void write_plant_header(csv::File& f);
+/// path_distance_m: distance from z to the reference path (the last column, after the original ones).
 void write_plant_row(csv::File& f, double t_s, const State& truth, const Eigen::Vector3d& p_tilde,
-                     const model::WheelTorques<double>& applied, const Input& u_applied, const FrictionAt& friction);
+                     const model::WheelTorques<double>& applied, const Input& u_applied, const FrictionAt& friction,
+                     double path_distance_m);
 
 /// Observer writing both files of a run.
 class CsvRunLogger final : public RunObserver {

@@ -1,3 +1,3 @@
-add_library(skid_plant STATIC terrain.cpp plant.cpp robot_plant.cpp)
+add_library(skid_plant STATIC terrain.cpp plant.cpp robot_plant.cpp reference_path.cpp)
 target_include_directories(skid_plant PUBLIC ${PROJECT_SOURCE_DIR}/sim_host)
 target_link_libraries(skid_plant PUBLIC skid_core PRIVATE skid_warnings)

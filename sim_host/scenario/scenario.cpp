@@ -28,6 +28,9 @@ config::ConfigError Scenario::check() const {
   const auto& w = metrics.rms_window_s;
   if (!(w[0] < w[1]) || !(w[1] <= robot.duration_s))
     return config::rule_violation(Metrics::params(), "rms_window_s").in_section("metrics");
+  const auto& pw = metrics.path_window_s;
+  if (!(pw[0] < pw[1]) || !(pw[1] <= robot.duration_s))
+    return config::rule_violation(Metrics::params(), "path_window_s").in_section("metrics");
   return {};
 }
 

@@ -51,6 +51,8 @@ constexpr const config::ParamTable& PlantTiming::params() { return kPlantTimingT
 
 struct Metrics {
   std::array<double, 2> rms_window_s{0.0, 20.0};  ///< [t0, t1] of the RMS errors [s]; default [0, duration_s]
+  /// [t0, t1] of the RMS distance from z to the reference path [s]; default: rms_window_s
+  std::array<double, 2> path_window_s{0.0, 20.0};
 
   static constexpr const config::ParamTable& params();
   config::ConfigError check() const { return config::check_params(*this); }
@@ -59,6 +61,10 @@ struct Metrics {
 inline constexpr config::Param kMetricsParams[] = {
     config::list<&Metrics::rms_window_s>("rms_window_s", "s", ">= 0", "[t0, t1] of the RMS errors", 2, 2)
         .with_default_text("[0, duration_s]")
+        .with_rule("t0 < t1 <= duration_s"),
+    config::list<&Metrics::path_window_s>("path_window_s", "s", ">= 0",
+                                          "[t0, t1] of the RMS distance from z to the reference path", 2, 2)
+        .with_default_text("rms_window_s")
         .with_rule("t0 < t1 <= duration_s"),
 };
 inline constexpr config::ParamTable kMetricsTable{kMetricsParams};

@@ -28,6 +28,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& file) {
   const config_file::KeyLocations where = config_file::read_params(Scenario::params(), &sc, sources);
   config_file::apply_robot_defaults(sc.robot, where);
   if (where.count("metrics.rms_window_s") == 0) sc.metrics.rms_window_s = {0.0, sc.robot.duration_s};
+  if (where.count("metrics.path_window_s") == 0) sc.metrics.path_window_s = sc.metrics.rms_window_s;
   config_file::raise_if_failed(sc.check(), Scenario::params(), &sc, where, file);
   config_file::check_trajectory_builds(sc.robot, where, file);
   return sc;

@@ -114,6 +114,8 @@ RunResult run_paper(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
       s.torque_applied = s.torque_command;
       s.u_applied = out1.u;
       s.friction = plant.friction_at(x);
+      s.s_s = t;
+      s.u_achieved = out1.u;
       obs->on_sample(s);
     }
     if (!book.track(t, x, pt)) {
@@ -145,6 +147,7 @@ RunResult run_paper(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
   }
   ctrl.set_state(xc);
   book.finish(true);
+  result.s_end_s = result.t_end_s;
   return result;
 }
 
@@ -160,7 +163,13 @@ class FirmwareRunMerge final : public app::CycleObserver, public emu::PlantObser
     have_plant_ = true;
   }
   void on_cycle(const app::CycleRecord& r) override {
-    if (!r.final) book_.control(r.control);
+    if (!r.final) {
+      book_.control(r.control);
+      if (r.limits.any()) ++saturated_cycles_;
+    }
+    s_end_s_ = r.s_s;
+    lag_end_s_ = r.t_s - r.s_s;
+    max_lag_s_ = std::max(max_lag_s_, lag_end_s_);
     if (obs_ == nullptr || r.k % log_every_ != 0 || !have_plant_ || plant_.k != r.k) return;
     RunSample s;
     s.t_s = r.t_s;
@@ -173,10 +182,22 @@ class FirmwareRunMerge final : public app::CycleObserver, public emu::PlantObser
     s.torque_applied = plant_.torque_applied;
     s.u_applied = plant_.u_applied;
     s.friction = plant_.friction;
+    s.s_s = r.s_s;
+    s.sdot = r.sdot;
+    s.u_achieved = r.u_achieved;
+    s.limits = r.limits;
+    s.path_distance_m = plant_.path_distance_m;
     obs_->on_sample(s);
   }
 
+  std::uint64_t saturated_cycles() const { return saturated_cycles_; }
+  double s_end_s() const { return s_end_s_; }
+  double lag_end_s() const { return lag_end_s_; }
+  double max_lag_s() const { return max_lag_s_; }
+
  private:
+  std::uint64_t saturated_cycles_ = 0;
+  double s_end_s_ = 0, lag_end_s_ = 0, max_lag_s_ = 0;
   RunBookkeeping& book_;
   RunObserver* obs_;
   std::uint64_t log_every_;
@@ -219,6 +240,15 @@ RunResult run_firmware(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
   result.t_end_s = er.t_end_s;
   for (int i = 0; i < 3; ++i) result.rms[i] = er.rms[i];
   result.rms_window_covered_s = er.rms_window_covered_s;
+  result.path_rms_m = er.path_rms_m;
+  result.max_path_distance_m = er.max_path_distance_m;
+  result.max_abs_omega_radps = er.max_abs_omega_radps;
+  result.max_wheel_speed_radps = er.max_wheel_speed_radps;
+  result.peak_torque_nm = er.peak_torque_nm;
+  result.s_end_s = merge.s_end_s();
+  result.lag_end_s = merge.lag_end_s();
+  result.max_lag_s = merge.max_lag_s();
+  result.saturated_s = static_cast<double>(merge.saturated_cycles()) * static_cast<double>(config.period_us) * 1e-6;
   result.completed = er.completed && outcome == app::LockstepOutcome::kFinished;
   if (er.diverged) {
     result.failure = er.failure;

@@ -34,6 +34,12 @@ struct RunSample {
   model::WheelTorques<double> torque_applied{{0, 0, 0, 0}};  ///< delivered by the motors [N m]
   Input u_applied = Input::Zero();                            ///< resulting (F1, F2)
   FrictionAt friction{0, 0};                                  ///< mu, f_r under the vehicle
+  // the envelope (docs/envelope.md): firmware mode's governor and allocation; paper mode: s = t, u as asked
+  double s_s = 0;                                   ///< reference time of ref [s]
+  double sdot = 1;                                  ///< its rate
+  Input u_achieved = Input::Zero();                 ///< (F1, F2) the allocation gave
+  control::LimitFlags limits;                       ///< directions the allocation could not follow
+  double path_distance_m = 0;                       ///< distance from z to the reference path (plant truth)
 };
 
 class RunObserver {
@@ -51,6 +57,16 @@ struct RunResult {
   double peak_abs_F1_n = 0;
   double peak_abs_F2_nm = 0;
   std::uint64_t status_counts[4] = {0, 0, 0, 0};  ///< by control::ControlStatus
+  // Firmware mode (docs/envelope.md); in paper mode s_end = t_end and the rest zero.
+  double s_end_s = 0;                ///< reference time reached at the end of the run [s]
+  double lag_end_s = 0;              ///< time lag t - s at the end [s]
+  double max_lag_s = 0;              ///< largest t - s during the run [s]
+  double saturated_s = 0;            ///< time during which the allocation limited u [s]
+  double path_rms_m = 0;             ///< RMS distance from z to the reference path over metrics.path_window_s
+  double max_path_distance_m = 0;    ///< largest such distance in that window
+  double max_abs_omega_radps = 0;    ///< largest |omega| after t = 0
+  double max_wheel_speed_radps = 0;  ///< largest |wheel speed| after t = 0
+  double peak_torque_nm = 0;         ///< largest |torque| a motor delivered
 };
 
 /// Runs with the given controller (already constructed from the scenario's gains).

@@ -14,7 +14,8 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/hil_identity.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 name=$(sed -n 's/^name: *//p' "$src")
 scenario="$work/$name.yaml"
-sed -e "s/^duration_s:.*/duration_s: $duration/" -e "s/rms_window_s: *\[[^]]*\]/rms_window_s: [0, $duration]/" "$src" > "$scenario"
+sed -e "s/^duration_s:.*/duration_s: $duration/" -e "s/rms_window_s: *\[[^]]*\]/rms_window_s: [0, $duration]/" \
+    -e "s/path_window_s: *\[[^]]*\]/path_window_s: [0, $duration]/" "$src" > "$scenario"
 grep -q "^duration_s: $duration\$" "$scenario"
 robot="$work/$name.robot.yaml"
 "$sim" robot-config "$scenario" --out "$robot"
@@ -36,4 +37,9 @@ for controller in ${controllers//,/ }; do
     done
   done
   echo "hil_byte_identity: $controller: in-process, vcan run 1 and vcan run 2 are byte-identical (control and plant CSV)"
+  # The run must include the reference time governor at work (sdot below 1 in some row: column sdot).
+  engaged=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "sdot") c = i; next } c && $c < 0.999 { n++ } END { print n + 0 }' \
+            "$work/inproc/$stem.control.csv")
+  echo "hil_byte_identity: $controller: governor engaged in $engaged rows"
+  [[ $engaged -gt 0 ]] || { echo "hil_byte_identity: the governor never engaged" >&2; exit 1; }
 done

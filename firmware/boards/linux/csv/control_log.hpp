@@ -19,10 +19,21 @@
 namespace skid::csv {
 
 void write_control_header(File& f);
-/// p_tilde: the pose error (8) of the measured state.
+
+/// The envelope's columns, after the original ones (docs/envelope.md): the reference time s and its rate, the
+/// (F1, F2) the allocation gave and its limit flags (bits of control::LimitFlags::bits()).
+struct EnvelopeColumns {
+  double s_s = 0;
+  double sdot = 1;
+  Eigen::Vector2d u_achieved = Eigen::Vector2d::Zero();
+  std::uint8_t limit_flags = 0;
+};
+
+/// p_tilde: the pose error (8) of the measured state against the reference the controller was given.
 void write_control_row(File& f, double t_s, const trajectory::ReferenceSample<double>& ref,
                        const model::StateVector<double>& measured, const Eigen::Vector3d& p_tilde,
-                       const control::ControlOutput<double>& c, const model::WheelTorques<double>& torque_command);
+                       const control::ControlOutput<double>& c, const model::WheelTorques<double>& torque_command,
+                       const EnvelopeColumns& envelope);
 
 /// Writes every log_every-th cycle of a control node and keeps the peaks of |F1|, |F2|.
 class ControlLog final : public app::CycleObserver {

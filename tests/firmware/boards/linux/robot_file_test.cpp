@@ -192,7 +192,7 @@ TEST(RobotFile, CrossFieldRulesNameTheKeyAsTheFileWritesIt) {
 
 TEST(RobotFile, ReadingErrorsNameFileKeyAllowedAndLine) {
   STRCMP_EQUAL("robot.yaml: colour: unknown key; allowed keys here: name, duration_s, vehicle, estimates, motor, "
-               "controllers, trajectory, timing, can, supervisor, output (line 4)",
+               "controllers, allocation, governor, trajectory, timing, can, supervisor, output (line 4)",
                error_of(kMinimal + "colour: red\n").c_str());
   STRCMP_CONTAINS("robot.yaml: name: missing; must be a name of letters", error_of("duration_s: 5\ntrajectory: {type: sine}\n").c_str());
   STRCMP_CONTAINS("robot.yaml: trajectory: missing", error_of("name: t\nduration_s: 5\n").c_str());

@@ -18,9 +18,10 @@
 //     reference stays within speed_fraction of the motors' top speed at the outer wheel, yaw_rate_max_radps and
 //     lateral_fraction mu_hat g of lateral acceleration, passed backwards along s so that the profile can
 //     decelerate to every later cap with half of sddot_max (a look-ahead);
-//   - the tracking band: when the robot is behind the reference point by more than error_band_m along the path's
-//     tangent, the target falls linearly to 0 over error_span_m more (time scaling moves the reference along the
-//     path: it helps the along-track error only, so the cross-track error does not slow s);
+//   - the tracking band: while the allocation limits u and the robot is behind the reference point by more than
+//     error_band_m along the path's tangent, the target falls linearly to 0 over error_span_m more (time scaling
+//     moves the reference along the path: it helps the along-track error only, so the cross-track error does not
+//     slow s; without saturation the controller closes the gap itself);
 //   - the saturation cap: while the allocation could not give the force along the direction of travel (F1_high
 //     moving forwards, F1_low backwards) and the yaw moment was not limited, the cap drops below s_dot at
 //     saturation_rate_per_s; otherwise it recovers at that rate. A yaw-moment limit holds s_dot (no catch-up, no
@@ -50,8 +51,8 @@ struct GovernorConfig {
   S sdot_max = S(1.5);                ///< largest s_dot, > 1 to catch up a lag
   S sddot_max_per_s = S(0.5);         ///< |s_ddot| bound [1/s]
   S sdddot_max_per_s2 = S(2);         ///< |s_dddot| bound [1/s^2]
-  S error_band_m = S(0.2);            ///< along-track lag of the robot tolerated without slowing s [m]
-  S error_span_m = S(0.5);            ///< s_dot target falls to 0 over this much more lag [m]
+  S error_band_m = S(0.5);            ///< along-track lag of the robot tolerated without slowing s [m]
+  S error_span_m = S(1.0);            ///< s_dot target falls to 0 over this much more lag [m]
   S speed_fraction = S(0.7);          ///< of the motors' top speed at the outer wheel's rim
   S yaw_rate_max_radps = S(1.5);      ///< largest reference yaw rate
   S lateral_fraction = S(0.5);        ///< largest lateral acceleration, of mu_hat g
@@ -272,7 +273,9 @@ class ReferenceGovernor {
     if (target > c.sdot_max) target = c.sdot_max;
     const S cap = cap_at(state_.s);
     if (cap < target) target = cap;
-    if (along > c.error_band_m) {
+    // The band applies while the allocation limits u: a robot behind the reference with force to spare catches
+    // up by its own feedback, and slowing s then only adds a lag against the reference in time.
+    if (limits.any() && along > c.error_band_m) {
       const S band = S(1) - (along - c.error_band_m) / c.error_span_m;
       if (band < target) target = band;
     }

@@ -138,10 +138,10 @@ TEST(ReferenceGovernor, StaysWithinItsBoundsAndTheEnvelopeCap) {
 }
 
 TEST(ReferenceGovernor, SlowsForARobotBehindAndCatchesUpAfterwards) {
-  // A slow circle (1 m/s, well inside the envelope). The robot stays at the start for 4 s (stopping s from s_dot = 1
-  // takes 2 s at s_ddot = 0.5), then follows the
-  // reference point exactly: s_dot drops to 0 while the robot is more than band + span behind, and once it has
-  // caught up the reference time returns to t at up to sdot_max.
+  // A slow circle (1 m/s, well inside the envelope). The robot is stuck at the start for 6 s, its drives at the
+  // limit (F1_high), then follows the reference point exactly: s_dot drops to 0 (stopping s from s_dot = 1 takes
+  // 2 s at s_ddot = 0.5) once the robot is more than band + span behind, and once it has caught up the reference
+  // time returns to t at up to sdot_max.
   const auto& traj = circle(5.0, 0.2);
   ReferenceGovernor<double> g;
   const double T = 0.002;
@@ -152,11 +152,14 @@ TEST(ReferenceGovernor, SlowsForARobotBehindAndCatchesUpAfterwards) {
   for (int k = 0; k < 30000; ++k) {
     const double t = k * T;
     const double s_before = g.state().s;
-    const Eigen::Vector2d z = t < 4.0 ? start : Eigen::Vector2d(traj.sample(s_before).p.head<2>());
-    (void)g.update(t, z, control::LimitFlags{});
-    if (t < 4.0) min_sdot = std::fmin(min_sdot, g.state().sdot);
-    if (t > 4.5) max_sdot = std::fmax(max_sdot, g.state().sdot);
-    if (t > 3.8 && t < 4.0) CHECK(g.state().s < 1.6);  // it waited for the robot
+    const bool stuck = t < 6.0;
+    const Eigen::Vector2d z = stuck ? start : Eigen::Vector2d(traj.sample(s_before).p.head<2>());
+    control::LimitFlags pushing;
+    pushing.F1_high = stuck;
+    (void)g.update(t, z, pushing);
+    if (stuck) min_sdot = std::fmin(min_sdot, g.state().sdot);
+    if (t > 6.5) max_sdot = std::fmax(max_sdot, g.state().sdot);
+    if (t > 5.8 && stuck) CHECK(g.state().s < 2.5);  // it waited for the robot
   }
   CHECK(min_sdot < 0.05);
   CHECK(max_sdot > 1.2);                      // caught up faster than real time

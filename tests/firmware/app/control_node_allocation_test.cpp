@@ -52,13 +52,30 @@ TEST_GROUP(ControlNodeAllocation) {
     tc.type = trajectory::TrajectoryKind::kPolynomial;
     CHECK(traj.init(tc).ok());
   }
+  void check_cycles_allocate_nothing(app::ControlNodeConfig cfg);
 };
 
-TEST(ControlNodeAllocation, RunningCyclesAllocateNothing) {
+namespace {
+
+/// The node's cycle with the envelope at work: the allocation within the default motor envelope and the reference
+/// time governor (the robot configuration's firmware-mode defaults).
+app::ControlNodeConfig envelope_config() {
   app::ControlNodeConfig cfg;
+  cfg.motor = model::MotorEnvelope<double>{};
+  cfg.startup.max_torque_permille = cfg.motor.max_torque_permille();
+  cfg.governor = control::GovernorConfig<double>{};
+  cfg.governor_envelope = control::GovernorEnvelope<double>::of(model::VehicleParams<double>{}, cfg.motor, 0.9);
+  return cfg;
+}
+
+}  // namespace
+
+/// Start-up, then 500 running cycles under the allocation counter.
+void TEST_GROUP_CppUTestGroupControlNodeAllocation::check_cycles_allocate_nothing(app::ControlNodeConfig cfg) {
   cfg.cycles = 100000;
   Peer peer;
-  static app::ControlNode node(cfg, model::VehicleParams<double>{}, traj, iol, peer);
+  const auto owned = std::make_unique<app::ControlNode>(cfg, model::VehicleParams<double>{}, traj, iol, peer);
+  app::ControlNode& node = *owned;
   std::uint64_t now = 0;
   node.start(now);
   for (int n : {1, 2, 3, 4, 16}) node.on_frame(canopen::encode_boot_up(static_cast<std::uint8_t>(n)), now);
@@ -103,6 +120,14 @@ TEST(ControlNodeAllocation, RunningCyclesAllocateNothing) {
     allocations = guard.count();
   }
   CHECK(*p == 3 && allocations >= 1);
+}
+
+TEST(ControlNodeAllocation, RunningCyclesAllocateNothing) { check_cycles_allocate_nothing(app::ControlNodeConfig{}); }
+
+TEST(ControlNodeAllocation, RunningCyclesWithTheEnvelopeAllocateNothing) {
+  const app::ControlNodeConfig cfg = envelope_config();
+  CHECK(cfg.governor.enabled && cfg.motor.enabled);
+  check_cycles_allocate_nothing(cfg);
 }
 
 TEST(ControlNodeAllocation, RealtimeLoopAllocatesNothing) {

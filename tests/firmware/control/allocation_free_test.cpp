@@ -13,7 +13,9 @@
 #include "control/backstepping_controller.hpp"
 #include "control/dfl_controller.hpp"
 #include "control/iol_controller.hpp"
+#include "control/reference_governor.hpp"
 #include "control/scalar_boundary_controller.hpp"
+#include "control/wheel_allocation.hpp"
 #include "math/fixed/q31_32.hpp"
 #include "support/allocation_counter.hpp"
 #include "trajectory/any_trajectory.hpp"
@@ -30,18 +32,42 @@ struct Guard {
   skid::test::AllocationGuard counter;
 };
 
+/// With envelope = true the firmware cycle's envelope code runs too: the reference time governor gives the
+/// reference, the step gets the previous step's actuation (bounded, saturated every other step: the DFL's
+/// back-calculation, the substitute's frozen adaptation, the IOL's outer-loop limits), and u is allocated to
+/// the wheels in each priority mode.
 template <class S>
-long allocations_over_run(skid::control::TrackingController<S>& ctrl, const skid::trajectory::AnyTrajectory<S>& traj) {
+long allocations_over_run(skid::control::TrackingController<S>& ctrl, const skid::trajectory::AnyTrajectory<S>& traj,
+                          bool envelope = false) {
+  namespace c = skid::control;
   skid::model::StateVector<S> x;
   x << S(0.1), S(-0.1), S(0.17), S(0.5), S(0.5), S(-2.2);
   ctrl.reset(traj.sample(S(0)), x);
+  static c::ReferenceGovernor<S> governor;  // its table: not on the test's stack
+  const skid::model::VehicleParams<S> vp{};
+  const skid::model::MotorEnvelope<S> motor{};
+  governor.init(c::GovernorConfig<S>{}, c::GovernorEnvelope<S>::of(vp, motor, S(0.9)), traj.get(), S(4), S(0.002));
+  c::Actuation<S> act;
+  act.bounded = envelope;
+  c::AllocationConfig<S> alloc;
+  const S cap[4] = {S(99.99), S(99.99), S(99.99), S(99.99)};
   long n = 0;
   {
     Guard g;
     for (int k = 0; k < 2000; ++k) {
       const S t = S(k) * S(0.002);
-      const auto ref = traj.sample(t);
-      const auto out = ctrl.step(ref, x, S(0.002));
+      const auto ref = envelope ? governor.update(t, x.template head<2>(), act.limits) : traj.sample(t);
+      const auto out = envelope ? ctrl.step(ref, x, S(0.002), act) : ctrl.step(ref, x, S(0.002));
+      if (envelope) {
+        const S speed[4] = {x[3] * S(5), x[3] * S(-5), S(14), S(-16)};
+        alloc.priority = static_cast<c::AllocationPriority>(k % 3);
+        const c::Allocation<S> a = c::allocate(vp, c::wheel_bounds(motor, speed, cap), out.u[0], out.u[1], alloc);
+        act.valid = true;
+        act.u_commanded = out.u;
+        act.u_achieved = k % 2 == 0 ? a.u : out.u;
+        act.limits = k % 2 == 0 ? a.limits : c::LimitFlags{};
+        act.limits.F1_high = act.limits.F1_high || k % 4 == 0;
+      }
       typename skid::control::TrackingController<S>::State xc_dot;
       (void)ctrl.evaluate(ref, x, ctrl.state(), &xc_dot);
       x[0] += S(0.002) * x[3];  // keep the inputs moving
@@ -88,6 +114,27 @@ TEST(AllocationFree, ControlStepsInDouble) { check_all_controllers<double>(); }
 TEST(AllocationFree, ControlStepsInFloat) { check_all_controllers<float>(); }
 
 TEST(AllocationFree, ControlStepsInFixedPoint) { check_all_controllers<skid::math::fixed::Q31_32>(); }
+
+template <class S>
+void check_envelope_steps() {
+  static skid::trajectory::AnyTrajectory<S> traj;
+  skid::trajectory::TrajectoryConfig<S> cfg;
+  cfg.type = skid::trajectory::TrajectoryKind::kPolynomial;
+  CHECK(traj.init(cfg).ok());
+  const skid::control::ControllerModel<S> model{};
+  skid::control::IolController<S> iol(model, skid::control::IolGains<S>{});
+  skid::control::DflController<S> dfl(model, skid::control::DflGains<S>{});
+  skid::control::BacksteppingController<S> bs(model, skid::control::BacksteppingGains<S>{});
+  LONGS_EQUAL(0, allocations_over_run<S>(iol, traj, true));
+  LONGS_EQUAL(0, allocations_over_run<S>(dfl, traj, true));
+  LONGS_EQUAL(0, allocations_over_run<S>(bs, traj, true));
+}
+
+TEST(AllocationFree, EnvelopeStepsInDouble) { check_envelope_steps<double>(); }
+
+TEST(AllocationFree, EnvelopeStepsInFloat) { check_envelope_steps<float>(); }
+
+TEST(AllocationFree, EnvelopeStepsInFixedPoint) { check_envelope_steps<skid::math::fixed::Q31_32>(); }
 
 TEST(AllocationFree, FixedPointControllersBehindTheDoubleBoundary) {
   using Q = skid::math::fixed::Q31_32;

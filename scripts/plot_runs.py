@@ -3,6 +3,8 @@
 
   plot_runs.py --out DIR --paper STEM...   the paper's Figures 3, 4, 6, 7, 9, 10 from the paper-mode runs
   plot_runs.py --out DIR --runs STEM...    a path plot and an error plot per run
+  plot_runs.py --out DIR --firmware-paths STEM...   one figure: each scenario's firmware-mode paths, all
+                                           controllers over the reference path (firmware_paths.png)
 
 STEM is a run's file stem: STEM.control.csv and STEM.plant.csv (written by skid-sim).
 """
@@ -131,6 +133,22 @@ def run_figures(out, stems):
     return written
 
 
+def firmware_paths_figure(out, stems):
+    by_scenario = {}
+    for s in stems:
+        scenario, controller, mode = run_info(s)
+        by_scenario.setdefault(scenario, []).append((controller, load(s)))
+    names = sorted(by_scenario)
+    cols = 3
+    rows = (len(names) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 4 * rows), squeeze=False)
+    for i, name in enumerate(names):
+        path_plot(axes[i // cols][i % cols], by_scenario[name], "%s (firmware mode)" % name)
+    for j in range(len(names), rows * cols):
+        axes[j // cols][j % cols].axis("off")
+    return [save(fig, out, "firmware_paths.png")]
+
+
 def save(fig, out, name):
     path = os.path.join(out, name)
     fig.tight_layout()
@@ -145,13 +163,19 @@ def main():
     g = ap.add_mutually_exclusive_group(required=True)
     g.add_argument("--paper", action="store_true")
     g.add_argument("--runs", action="store_true")
+    g.add_argument("--firmware-paths", action="store_true")
     ap.add_argument("stems", nargs="+")
     a = ap.parse_args()
     for s in a.stems:
         for ext in (".control.csv", ".plant.csv"):
             if not os.path.exists(s + ext):
                 sys.exit("plot_runs.py: missing %s%s" % (s, ext))
-    written = paper_figures(a.out, a.stems) if a.paper else run_figures(a.out, a.stems)
+    if a.paper:
+        written = paper_figures(a.out, a.stems)
+    elif a.firmware_paths:
+        written = firmware_paths_figure(a.out, a.stems)
+    else:
+        written = run_figures(a.out, a.stems)
     for w in written:
         print("plot: %s" % w)
 

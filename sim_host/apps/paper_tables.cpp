@@ -1,5 +1,6 @@
 #include "apps/paper_tables.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace skid::sim {
@@ -139,6 +140,27 @@ std::string paper_report_markdown(const PaperReportInput& in) {
                                       : "none ≤ 10000";
     s += "| " + r.scenario + " | " + display(r.controller) + " | " + triple(&r) + " | " + peaks(&r) + " | " +
          triple(f) + " | " + peaks(f) + " | " + rate + " |\n";
+  }
+  return s;
+}
+
+std::string envelope_table_markdown(const std::vector<NamedRun>& firmware_runs) {
+  std::string s =
+      "\n### Firmware mode with the default motors (docs/envelope.md)\n\n"
+      "Over the in-memory bus, allocation within the drive envelope, reference time governor on; each scenario's "
+      "own gains. RMS |z − z_r(t)|: position of z against the reference in time over metrics.rms_window_s; path "
+      "RMS: distance from z to the reference path over metrics.path_window_s.\n\n"
+      "| scenario | controller | RMS \\|z − z_r(t)\\| [m] | path RMS [m] | reference time reached [s] | final lag [s] | "
+      "time saturated [s] | peak torque [N m] | max \\|ω\\| [rad/s] | max wheel speed [rad/s] |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const NamedRun& r : firmware_runs) {
+    const RunResult& x = r.result;
+    const std::string rms =
+        x.completed ? num(std::hypot(x.rms[0], x.rms[1])) : "stopped at " + num(x.t_end_s, 3) + " s";
+    s += "| " + r.scenario + " | " + display(r.controller) + " | " + rms + " | " + num(x.path_rms_m) + " | " +
+         num(x.s_end_s, 2) + " of " + num(x.t_end_s, 2) + " | " + num(x.lag_end_s, 2) + " | " +
+         num(x.saturated_s, 2) + " | " + num(x.peak_torque_nm, 1) + " | " + num(x.max_abs_omega_radps, 2) + " | " +
+         num(x.max_wheel_speed_radps, 2) + " |\n";
   }
   return s;
 }

@@ -23,6 +23,11 @@ struct PaperReportInput {
 /// per-run summary with peak forces, firmware-mode RMS and the lowest stable control rates.
 std::string paper_report_markdown(const PaperReportInput& in);
 
+/// The firmware-mode table of the envelope (docs/envelope.md): one row per run (default motors, the governor):
+/// position RMS of z against the reference in time, path RMS, reference time reached and lag, time saturated,
+/// peak motor torque, largest |omega| and wheel speed.
+std::string envelope_table_markdown(const std::vector<NamedRun>& firmware_runs);
+
 /// Improvement of value over reference in percent, as the paper's % and P_M% columns: 100 (ref - v) / ref.
 double improvement_percent(double reference, double value);
 

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <mutex>
@@ -204,6 +205,24 @@ int cmd_paper(int argc, char** argv) {
     std::fprintf(stderr, "skid-sim: %s\n", e.what());
     return 2;
   }
+  // The envelope's scenarios (atrv2-*.yaml and the example yard loop): firmware mode only, for its table.
+  std::vector<skid::sim::Scenario> envelope_scenarios;
+  try {
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(scen_dir)) {
+      const std::string f = e.path().filename().string();
+      if ((f.rfind("atrv2-", 0) == 0 || f == "example-yard-loop.yaml") && e.path().extension() == ".yaml")
+        files.push_back(e.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) envelope_scenarios.push_back(skid::sim::load_scenario(f));
+  } catch (const skid::sim::ScenarioError& e) {
+    std::fprintf(stderr, "skid-sim: %s\n", e.what());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "skid-sim: %s\n", e.what());
+    return 2;
+  }
   if (!make_output_dir(out)) return 1;
 
   // Every (scenario, controller) pair: paper mode, firmware mode and the rate sweep, spread over the cores.
@@ -212,11 +231,15 @@ int cmd_paper(int argc, char** argv) {
     ControllerKind kind;
     skid::sim::NamedRun paper, firmware;
     skid::sim::RateSweep sweep;
+    bool firmware_only = false;  ///< an envelope scenario
   };
   std::vector<Job> jobs;
   for (const auto& sc : scenarios)
     for (ControllerKind k : {ControllerKind::kDfl, ControllerKind::kBackstepping, ControllerKind::kIol})
-      jobs.push_back({&sc, k, {}, {}, {}});
+      jobs.push_back({&sc, k, {}, {}, {}, false});
+  for (const auto& sc : envelope_scenarios)
+    for (ControllerKind k : {ControllerKind::kDfl, ControllerKind::kBackstepping, ControllerKind::kIol})
+      jobs.push_back({&sc, k, {}, {}, {}, true});
   std::size_t next = 0;
   std::mutex m;
   std::string thread_error;
@@ -229,9 +252,9 @@ int cmd_paper(int argc, char** argv) {
         j = &jobs[next++];
       }
       try {
-        j->paper = skid::sim::run_one(*j->sc, j->kind, Mode::kPaper, out);
+        if (!j->firmware_only) j->paper = skid::sim::run_one(*j->sc, j->kind, Mode::kPaper, out);
         j->firmware = skid::sim::run_one(*j->sc, j->kind, Mode::kFirmware, out);
-        if (sweep) j->sweep = skid::sim::lowest_stable_rate(*j->sc, j->kind);
+        if (sweep && !j->firmware_only) j->sweep = skid::sim::lowest_stable_rate(*j->sc, j->kind);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(m);
         thread_error = e.what();
@@ -248,22 +271,32 @@ int cmd_paper(int argc, char** argv) {
   }
 
   skid::sim::PaperReportInput in;
+  std::vector<skid::sim::NamedRun> envelope_runs;
   for (auto& j : jobs) {
+    envelope_runs.push_back(j.firmware);
+    if (j.firmware_only) continue;
     print_result(j.paper);
     print_result(j.firmware);
     in.paper_runs.push_back(j.paper);
     in.firmware_runs.push_back(j.firmware);
     if (sweep) in.rates.push_back({j.sc->robot.name, j.kind, j.sweep});
   }
-  const std::string md = skid::sim::paper_report_markdown(in);
+  for (auto& j : jobs)
+    if (j.firmware_only) print_result(j.firmware);
+  const std::string md = skid::sim::paper_report_markdown(in) + skid::sim::envelope_table_markdown(envelope_runs);
   std::printf("\n%s", md.c_str());
   const std::string report = out + "/paper_report.md";
   std::ofstream(report) << md;
   std::printf("\nreport: %s\n", report.c_str());
   if (plots) {
     std::vector<std::string> stems;
-    for (auto& j : jobs) stems.push_back(j.paper.control_csv.substr(0, j.paper.control_csv.size() - 12));
+    for (auto& j : jobs)
+      if (!j.firmware_only) stems.push_back(j.paper.control_csv.substr(0, j.paper.control_csv.size() - 12));
     if (run_plot(out, stems, "paper") != 0) return 1;
+    // The firmware-mode paths of every scenario and controller, one figure (docs/envelope.md).
+    std::vector<std::string> firmware_stems;
+    for (auto& j : jobs) firmware_stems.push_back(j.firmware.control_csv.substr(0, j.firmware.control_csv.size() - 12));
+    if (run_plot(out, firmware_stems, "firmware-paths") != 0) return 1;
   }
   return 0;
 }

@@ -207,8 +207,12 @@ std::string describe(const EnvelopeStretch& s, const FeasibilityReport& r) {
       std::snprintf(buf, sizeof buf, "yaw moment |F2| %.0f N m above the %.0f N m the drives give", s.worst, s.limit);
       break;
     case EnvelopeReason::kThrust:
-      std::snprintf(buf, sizeof buf, "thrust |F1| %.0f N above the %.0f N the drives give at that speed", s.worst,
-                    s.limit);
+      // The allocation's F1 range shrinks with the yaw moment it gives first: the limit quoted is the range at
+      // F2 = 0, which a thrust beside a large yaw moment can stay below and still not be available.
+      std::snprintf(buf, sizeof buf,
+                    "thrust |F1| %.0f N not available beside the yaw moment asked (the drives give %.0f N at F2 = 0 "
+                    "at that speed)",
+                    s.worst, s.limit);
       break;
     case EnvelopeReason::kCount:
       buf[0] = '\0';

@@ -78,8 +78,9 @@ long allocations_over_run(skid::control::TrackingController<S>& ctrl, const skid
   return n;
 }
 
+/// The three controllers' runs without allocation; envelope: with the envelope's step code (allocations_over_run).
 template <class S>
-void check_all_controllers() {
+void check_all_controllers(bool envelope = false) {
   static skid::trajectory::AnyTrajectory<S> traj;  // 26 kB: not on the test's stack
   skid::trajectory::TrajectoryConfig<S> cfg;
   cfg.type = skid::trajectory::TrajectoryKind::kPolynomial;
@@ -88,9 +89,9 @@ void check_all_controllers() {
   skid::control::IolController<S> iol(model, skid::control::IolGains<S>{});
   skid::control::DflController<S> dfl(model, skid::control::DflGains<S>{});
   skid::control::BacksteppingController<S> bs(model, skid::control::BacksteppingGains<S>{});
-  LONGS_EQUAL(0, allocations_over_run<S>(iol, traj));
-  LONGS_EQUAL(0, allocations_over_run<S>(dfl, traj));
-  LONGS_EQUAL(0, allocations_over_run<S>(bs, traj));
+  LONGS_EQUAL(0, allocations_over_run<S>(iol, traj, envelope));
+  LONGS_EQUAL(0, allocations_over_run<S>(dfl, traj, envelope));
+  LONGS_EQUAL(0, allocations_over_run<S>(bs, traj, envelope));
 }
 
 }  // namespace
@@ -115,26 +116,11 @@ TEST(AllocationFree, ControlStepsInFloat) { check_all_controllers<float>(); }
 
 TEST(AllocationFree, ControlStepsInFixedPoint) { check_all_controllers<skid::math::fixed::Q31_32>(); }
 
-template <class S>
-void check_envelope_steps() {
-  static skid::trajectory::AnyTrajectory<S> traj;
-  skid::trajectory::TrajectoryConfig<S> cfg;
-  cfg.type = skid::trajectory::TrajectoryKind::kPolynomial;
-  CHECK(traj.init(cfg).ok());
-  const skid::control::ControllerModel<S> model{};
-  skid::control::IolController<S> iol(model, skid::control::IolGains<S>{});
-  skid::control::DflController<S> dfl(model, skid::control::DflGains<S>{});
-  skid::control::BacksteppingController<S> bs(model, skid::control::BacksteppingGains<S>{});
-  LONGS_EQUAL(0, allocations_over_run<S>(iol, traj, true));
-  LONGS_EQUAL(0, allocations_over_run<S>(dfl, traj, true));
-  LONGS_EQUAL(0, allocations_over_run<S>(bs, traj, true));
-}
+TEST(AllocationFree, EnvelopeStepsInDouble) { check_all_controllers<double>(true); }
 
-TEST(AllocationFree, EnvelopeStepsInDouble) { check_envelope_steps<double>(); }
+TEST(AllocationFree, EnvelopeStepsInFloat) { check_all_controllers<float>(true); }
 
-TEST(AllocationFree, EnvelopeStepsInFloat) { check_envelope_steps<float>(); }
-
-TEST(AllocationFree, EnvelopeStepsInFixedPoint) { check_envelope_steps<skid::math::fixed::Q31_32>(); }
+TEST(AllocationFree, EnvelopeStepsInFixedPoint) { check_all_controllers<skid::math::fixed::Q31_32>(true); }
 
 TEST(AllocationFree, FixedPointControllersBehindTheDoubleBoundary) {
   using Q = skid::math::fixed::Q31_32;

@@ -5,7 +5,7 @@ foreach(_d dfl backstepping iol)
 endforeach()
 
 skid_add_test(tracking_controller_tests SOURCES tracking_controller_test.cpp LIBS skid_core LABELS firmware control)
-skid_add_test(envelope_tests SOURCES wheel_allocation_test.cpp reference_governor_test.cpp LIBS skid_core LABELS firmware control)
+skid_add_test(envelope_tests SOURCES wheel_allocation_test.cpp reference_governor_test.cpp saturation_response_test.cpp LIBS skid_core LABELS firmware control)
 
 # Not with the sanitizers: they replace malloc themselves.
 if(NOT SKID_SANITIZE)

@@ -367,6 +367,49 @@ Case nominal_case() {
 
 }  // namespace
 
+TEST(FixedPointRange, IolWithOuterLoopLimitsStaysWithinTheRange) {
+  // Firmware mode with motor limits (docs/envelope.md): the smooth limit of Kp p~ and its derivative in (15) are
+  // new intermediates. Over the same envelope of states and gains: |sigma| < L, no arithmetic event, and the fixed
+  // point's u within the format's rounding of double's (relative 1e-6 of the largest input, plus 1e-6).
+  Signal s[] = {{"sigma(Kp p~) position part", 1.0}, {"sigma(Kp p~) heading part", 1.0}, {"sigma_dot", 1000, 0}};
+  Sampler r;
+  control::Actuation<double> act;
+  act.bounded = true;
+  for (int n = 0; n < kSamples / 8; ++n) {
+    const Case c = sample_case(r);
+    control::IolGains<double> g;
+    g.Kp = Eigen::Vector3d(r.corner(1, 50), r.corner(1, 50), r.corner(1, 50)).asDiagonal();
+    g.K0 = Eigen::Vector2d(r.corner(1, 50), r.corner(1, 50)).asDiagonal();
+    g.k11 = r.corner(10, 200);
+    g.k22 = r.corner(10, 200);
+    g.k12 = r.sym(50);
+    const model::VehicleParams<double>& vp = c.model.vehicle;
+    const math::Vec3<double> p_tilde = model::point_pose(vp, c.x) - c.ref.p;
+    const math::Vec3<double> cc = g.Kp * p_tilde;
+    const math::Mat3<double> Rs = math::rotation_star(c.x[2]);
+    const math::Vec3<double> p_tilde_dot = Rs * math::Vec3<double>(c.x[3], c.x[4], c.x[5]) - c.ref.dp;
+    const math::Vec3<double> cc_dot = g.Kp * p_tilde_dot;
+    Eigen::Vector2d sxy, sxy_dot;
+    control::smooth_saturation<double, 2>(cc.head<2>(), cc_dot.head<2>(), g.correction_limit_mps, sxy, sxy_dot);
+    Eigen::Matrix<double, 1, 1> sth, sth_dot;
+    control::smooth_saturation<double, 1>(cc.tail<1>(), cc_dot.tail<1>(), g.correction_limit_radps, sth, sth_dot);
+    s[0].take(sxy.norm());
+    s[1].take(sth[0]);
+    s[2].take_all(sxy_dot);
+    s[2].take(sth_dot[0]);
+    control::IolController<double> cd(c.model, g);
+    control::IolController<Q> cq(c.model.cast<Q>(), g.cast<Q>());
+    const XcD xc = XcD::Zero();
+    const ControlOutput<double> d = cd.evaluate_actuated(c.ref, c.x, xc, nullptr, act);
+    const ControlOutput<Q> q = cq.evaluate_counted(fx(c.ref), fx(c.x), fx(xc), nullptr, act.cast<Q>());
+    if (q.status == ControlStatus::kSaturated) FAIL("saturation inside the envelope with the outer-loop limits");
+    if (d.status != ControlStatus::kOk) continue;
+    for (int j = 0; j < 2; ++j)
+      CHECK(std::fabs(static_cast<double>(q.u[j]) - d.u[j]) <= 1e-6 * (1 + d.u.cwiseAbs().maxCoeff()) + 1e-6);
+  }
+  report_and_check(s, static_cast<int>(sizeof s / sizeof s[0]));
+}
+
 TEST(FixedPointRange, IolReportsSaturationBeyondTheRange) {
   const control::IolGains<double> g;
   control::IolController<Q> cq(control::ControllerModel<double>{}.cast<Q>(), g.cast<Q>());

@@ -1,6 +1,7 @@
 // skid-sim: runs scenarios on the simulated plant and reproduces the paper's comparison.
 //
 //   skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware] [--out DIR] [--plot]
+//   skid-sim check SCENARIO_FILE                      the reference against the vehicle's envelope (docs/envelope.md)
 //   skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]
 //   skid-sim robot-config SCENARIO_FILE [--out FILE]   the scenario's robot file (for skid-fw), to stdout without --out
 //   skid-sim config-doc --check|--write MARKDOWN...    the docs' reference tables from the parameter tables
@@ -15,9 +16,11 @@
 #include <filesystem>
 #include <functional>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <mutex>
@@ -27,6 +30,7 @@
 #include <vector>
 
 #include "apps/config_doc.hpp"
+#include "check/reference_check.hpp"
 #include "apps/paper_tables.hpp"
 #include "apps/run_outputs.hpp"
 #include "apps/scalar_comparison.hpp"
@@ -48,6 +52,7 @@ constexpr const char* kUsage =
     "usage:\n"
     "  skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware]\n"
     "                             [--out DIR] [--plot]\n"
+    "  skid-sim check SCENARIO_FILE\n"
     "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
     "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n"
     "  skid-sim config-doc --check|--write MARKDOWN...\n"
@@ -107,6 +112,13 @@ void print_result(const skid::sim::NamedRun& r) {
                 x.rms[2], x.peak_abs_F1_n, x.peak_abs_F2_nm);
   else
     std::printf("STOPPED: %s\n", x.failure.c_str());
+  if (r.mode == Mode::kFirmware)
+    std::printf("%-41s reference time reached %.2f s (lag %.2f s, largest %.2f s)  RMS |z - z_r(t)| %.4f m  "
+                "path RMS %.4f m (max %.3f m)  saturated %.2f s  peak torque %.1f N m  max |omega| %.2f rad/s  "
+                "max wheel speed %.2f rad/s\n",
+                "", x.s_end_s, x.lag_end_s, x.max_lag_s, std::hypot(x.rms[0], x.rms[1]), x.path_rms_m,
+                x.max_path_distance_m, x.saturated_s, x.peak_torque_nm, x.max_abs_omega_radps,
+                x.max_wheel_speed_radps);
 }
 
 int run_plot(const std::string& out_dir, const std::vector<std::string>& csv_stems, const char* what) {
@@ -149,6 +161,13 @@ int cmd_run(int argc, char** argv) {
   }
   if (mode == "firmware") warn_beyond_bus(sc);
   if (!make_output_dir(out)) return 1;
+  if (mode == "firmware") {
+    // The reference against the envelope first: a warning, not a refusal (docs/envelope.md).
+    const skid::sim::FeasibilityReport check = skid::sim::check_reference(sc);
+    if (!check.feasible())
+      std::printf("warning: %s: %s (skid-sim check %s for the table)\n", sc.robot.name, check.verdict().c_str(),
+                  file.c_str());
+  }
   int rc = 0;
   std::vector<std::string> stems;
   for (ControllerKind k : kinds) {
@@ -193,6 +212,27 @@ std::string run_parallel(std::size_t n, const std::function<void(std::size_t)>& 
   return error;
 }
 
+int cmd_check(int argc, char** argv) {
+  std::string file;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
+    if (!file.empty()) return usage_error("more than one scenario file given");
+    file = a;
+  }
+  if (file.empty()) return usage_error("check needs a SCENARIO_FILE");
+  skid::sim::Scenario sc;
+  try {
+    sc = skid::sim::load_scenario(file);
+  } catch (const skid::sim::ScenarioError& e) {
+    std::fprintf(stderr, "skid-sim: %s\n", e.what());
+    return 2;
+  }
+  const skid::sim::FeasibilityReport r = skid::sim::check_reference(sc);
+  std::fputs(r.text().c_str(), stdout);
+  return 0;
+}
+
 int cmd_paper(int argc, char** argv) {
   std::string scen_dir = SKID_SOURCE_DIR "/scenarios", out = "out/paper";
   bool plots = true, sweep = true;
@@ -213,6 +253,24 @@ int cmd_paper(int argc, char** argv) {
     std::fprintf(stderr, "skid-sim: %s\n", e.what());
     return 2;
   }
+  // The envelope's scenarios (atrv2-*.yaml and the example yard loop): firmware mode only, for its table.
+  std::vector<skid::sim::Scenario> envelope_scenarios;
+  try {
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(scen_dir)) {
+      const std::string f = e.path().filename().string();
+      if ((f.rfind("atrv2-", 0) == 0 || f == "example-yard-loop.yaml") && e.path().extension() == ".yaml")
+        files.push_back(e.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) envelope_scenarios.push_back(skid::sim::load_scenario(f));
+  } catch (const skid::sim::ScenarioError& e) {
+    std::fprintf(stderr, "skid-sim: %s\n", e.what());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "skid-sim: %s\n", e.what());
+    return 2;
+  }
   if (!make_output_dir(out)) return 1;
 
   // Every (scenario, controller) pair: paper mode, firmware mode and the rate sweep, spread over the cores.
@@ -221,16 +279,20 @@ int cmd_paper(int argc, char** argv) {
     ControllerKind kind;
     skid::sim::NamedRun paper, firmware;
     skid::sim::RateSweep sweep;
+    bool firmware_only = false;  ///< an envelope scenario
   };
   std::vector<Job> jobs;
   for (const auto& sc : scenarios)
     for (ControllerKind k : {ControllerKind::kDfl, ControllerKind::kBackstepping, ControllerKind::kIol})
-      jobs.push_back({&sc, k, {}, {}, {}});
+      jobs.push_back({&sc, k, {}, {}, {}, false});
+  for (const auto& sc : envelope_scenarios)
+    for (ControllerKind k : {ControllerKind::kDfl, ControllerKind::kBackstepping, ControllerKind::kIol})
+      jobs.push_back({&sc, k, {}, {}, {}, true});
   const std::string thread_error = run_parallel(jobs.size(), [&](std::size_t i) {
     Job* j = &jobs[i];
-    j->paper = skid::sim::run_one(*j->sc, j->kind, Mode::kPaper, out);
+    if (!j->firmware_only) j->paper = skid::sim::run_one(*j->sc, j->kind, Mode::kPaper, out);
     j->firmware = skid::sim::run_one(*j->sc, j->kind, Mode::kFirmware, out);
-    if (sweep) j->sweep = skid::sim::lowest_stable_rate(*j->sc, j->kind);
+    if (sweep && !j->firmware_only) j->sweep = skid::sim::lowest_stable_rate(*j->sc, j->kind);
   });
   if (!thread_error.empty()) {
     std::fprintf(stderr, "skid-sim: %s\n", thread_error.c_str());
@@ -238,22 +300,32 @@ int cmd_paper(int argc, char** argv) {
   }
 
   skid::sim::PaperReportInput in;
+  std::vector<skid::sim::NamedRun> envelope_runs;
   for (auto& j : jobs) {
+    envelope_runs.push_back(j.firmware);
+    if (j.firmware_only) continue;
     print_result(j.paper);
     print_result(j.firmware);
     in.paper_runs.push_back(j.paper);
     in.firmware_runs.push_back(j.firmware);
     if (sweep) in.rates.push_back({j.sc->robot.name, j.kind, j.sweep});
   }
-  const std::string md = skid::sim::paper_report_markdown(in);
+  for (auto& j : jobs)
+    if (j.firmware_only) print_result(j.firmware);
+  const std::string md = skid::sim::paper_report_markdown(in) + skid::sim::envelope_table_markdown(envelope_runs);
   std::printf("\n%s", md.c_str());
   const std::string report = out + "/paper_report.md";
   std::ofstream(report) << md;
   std::printf("\nreport: %s\n", report.c_str());
   if (plots) {
     std::vector<std::string> stems;
-    for (auto& j : jobs) stems.push_back(j.paper.control_csv.substr(0, j.paper.control_csv.size() - 12));
+    for (auto& j : jobs)
+      if (!j.firmware_only) stems.push_back(j.paper.control_csv.substr(0, j.paper.control_csv.size() - 12));
     if (run_plot(out, stems, "paper") != 0) return 1;
+    // The firmware-mode paths of every scenario and controller, one figure (docs/envelope.md).
+    std::vector<std::string> firmware_stems;
+    for (auto& j : jobs) firmware_stems.push_back(j.firmware.control_csv.substr(0, j.firmware.control_csv.size() - 12));
+    if (run_plot(out, firmware_stems, "firmware-paths") != 0) return 1;
   }
   return 0;
 }
@@ -575,6 +647,7 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   try {
     if (cmd == "run") return cmd_run(argc - 2, argv + 2);
+    if (cmd == "check") return cmd_check(argc - 2, argv + 2);
     if (cmd == "paper") return cmd_paper(argc - 2, argv + 2);
     if (cmd == "robot-config") return cmd_robot_config(argc - 2, argv + 2);
     if (cmd == "config-doc") return cmd_config_doc(argc - 2, argv + 2);

@@ -6,3 +6,6 @@ target_compile_definitions(sim_tests PRIVATE SKID_TEST_NO_LEAK_DETECTION)
 # documented columns.
 skid_add_test(parameter_bounds_tests SOURCES parameter_bounds_test.cpp LIBS skid_sim skid_config_file LABELS sim)
 target_compile_definitions(parameter_bounds_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKID_TEST_NO_LEAK_DETECTION)
+
+skid_add_test(envelope_acceptance_tests SOURCES envelope_acceptance_test.cpp LIBS skid_apps_common LABELS sim_host acceptance)
+target_compile_definitions(envelope_acceptance_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKID_TEST_NO_LEAK_DETECTION)

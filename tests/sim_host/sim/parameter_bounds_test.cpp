@@ -81,6 +81,7 @@ struct Tally {
 void shorten(sim::Scenario& sc, double duration) {
   sc.robot.duration_s = duration;
   sc.metrics.rms_window_s = {0.0, duration};
+  sc.metrics.path_window_s = {0.0, duration};
 }
 
 void sample_scenario(const char* name, std::mt19937_64& rng, Tally& tally) {

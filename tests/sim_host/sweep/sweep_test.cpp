@@ -20,6 +20,7 @@ Scenario short_scenario() {
   Scenario sc = load_scenario(SKID_SOURCE_DIR "/scenarios/paper-poly.yaml");
   sc.robot.duration_s = 0.4;
   sc.metrics.rms_window_s = {0.0, 0.4};
+  sc.metrics.path_window_s = {0.0, 0.4};
   return sc;
 }
 

@@ -164,6 +164,15 @@ TEST(HostileFiles, AMissingGridListIsNamed) {
                                         "fr_values: [0.1, 0.1, 0.1, 0.1]}\n").c_str());
 }
 
+TEST(HostileFiles, ANameTooLongForAnOutputFileNameIsRefused) {
+  // The name goes into the CSV file names; 300 characters exceed NAME_MAX (255) of Linux file systems.
+  const std::string e = error_of_text("name: " + std::string(300, 'a') +
+                                      "\nduration_s: 5\ninitial_state: {vx_mps: 1}\ntrajectory: {type: sine}\n");
+  STRCMP_CONTAINS("test.yaml: name: must be a name of letters, digits, '-' and '_', 47 characters at most", e.c_str());
+  STRCMP_CONTAINS("name: must be a name", error_of_text("name: ../up\nduration_s: 5\ninitial_state: {vx_mps: 1}\n"
+                                                        "trajectory: {type: sine}\n").c_str());
+}
+
 TEST(HostileFiles, AFileCutOffMidLineIsRefused) {
   const std::string dir = temp_dir();
   write(dir + "/cut.yaml", kBase + "vehicle: {mass_kg: 11");

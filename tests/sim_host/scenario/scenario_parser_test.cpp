@@ -3,6 +3,7 @@
 #include <stdlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -112,6 +113,12 @@ TEST(ScenarioParser, GridTerrainInterpolatesBilinearly) {
   DOUBLES_EQUAL(0.3, sc.terrain.at(1.0, 0.0).mu, 1e-12);    // middle of the first row
   DOUBLES_EQUAL(0.8, sc.terrain.at(5.0, 5.0).mu, 1e-12);    // clamped outside
   DOUBLES_EQUAL(0.15, sc.terrain.at(1.0, 1.0).fr, 1e-12);
+  // A diverged state's position: no friction (NaN, which the run's divergence check reports), never an index
+  // computed from NaN (undefined behaviour, a wild read). Infinities clamp like any far position.
+  CHECK_TRUE(std::isnan(sc.terrain.at(NAN, 1.0).mu));
+  CHECK_TRUE(std::isnan(sc.terrain.at(1.0, NAN).fr));
+  DOUBLES_EQUAL(0.8, sc.terrain.at(INFINITY, INFINITY).mu, 1e-12);
+  DOUBLES_EQUAL(0.2, sc.terrain.at(-INFINITY, -INFINITY).mu, 1e-12);
 }
 
 TEST(ScenarioParser, NotANumberAndMissingFile) {

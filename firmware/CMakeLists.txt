@@ -46,7 +46,8 @@ skid_core_layer(canopen DEPENDS config HAL
           canopen/301/object_dictionary.cpp canopen/301/pdo.cpp canopen/301/sdo.cpp canopen/301/sdo_client.cpp
           canopen/301/sdo_server.cpp canopen/301/sync.cpp canopen/402/cia402.cpp canopen/robot_bus_layout.cpp
           canopen/startup_sequencer.cpp)
-skid_core_layer(app DEPENDS control canopen HAL SOURCES app/control_node.cpp app/realtime_loop.cpp app/robot_config.cpp)
+skid_core_layer(app DEPENDS control canopen HAL
+  SOURCES app/control_node.cpp app/realtime_loop.cpp app/robot_config.cpp app/stop_sequence.cpp app/supervisor.cpp)
 
 # The whole core, for boards and tests.
 add_library(skid_core INTERFACE)

@@ -8,42 +8,9 @@ namespace skid::app {
 
 namespace {
 
-/// Bounded text builder for the failure reason (no stdio in the core).
-class Text {
- public:
-  Text(char* buf, std::size_t cap) : buf_(buf), cap_(cap) { buf_[0] = '\0'; }
-  Text& str(const char* s) {
-    while (s != nullptr && *s != '\0') put(*s++);
-    return *this;
-  }
-  Text& dec(std::uint64_t v) {
-    char tmp[24];
-    int n = 0;
-    do {
-      tmp[n++] = static_cast<char>('0' + v % 10);
-      v /= 10;
-    } while (v != 0);
-    while (n > 0) put(tmp[--n]);
-    return *this;
-  }
-  Text& hex(std::uint32_t v, int digits) {
-    put('0');
-    put('x');
-    for (int i = digits - 1; i >= 0; --i) put("0123456789ABCDEF"[(v >> (4 * i)) & 0xFu]);
-    return *this;
-  }
+bool finite(double x) { return x == x && x - x == 0.0; }  // false for NaN and +-inf
 
- private:
-  void put(char c) {
-    if (len_ + 1 < cap_) {
-      buf_[len_++] = c;
-      buf_[len_] = '\0';
-    }
-  }
-  char* buf_;
-  std::size_t cap_;
-  std::size_t len_ = 0;
-};
+std::uint32_t clip32(std::uint64_t v) { return v > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<std::uint32_t>(v); }
 
 }  // namespace
 
@@ -53,6 +20,7 @@ config::ConfigError ControlNodeConfig::check() const {
   if (period_us == 0) return {"period_us", "> 0"};
   if (feedback_deadline_us == 0 || feedback_deadline_us > period_us) return {"feedback_deadline_us", "1..period_us"};
   if (max_missing_cycles == 0) return {"max_missing_cycles", ">= 1"};
+  if (stop_timeout_us == 0) return {"stop_timeout_us", "> 0"};
   return {};
 }
 
@@ -63,8 +31,29 @@ const char* to_string(NodePhase p) {
     case NodePhase::kRunning: return "running";
     case NodePhase::kFinished: return "finished";
     case NodePhase::kFailed: return "failed";
+    case NodePhase::kStopping: return "stopping";
+    case NodePhase::kStopped: return "stopped";
   }
   return "?";
+}
+
+std::size_t receive_filters(const canopen::RobotBusLayout& l, hal::CanFilter* out, std::size_t capacity) {
+  std::size_t n = 0;
+  const auto add = [&](std::uint32_t id) {
+    if (n < capacity) out[n++] = hal::CanFilter::standard(id);
+  };
+  std::uint8_t nodes[canopen::kWheelCount + 1];
+  for (int w = 0; w < canopen::kWheelCount; ++w) nodes[w] = l.drive_node[w];
+  nodes[canopen::kWheelCount] = l.localization_node;
+  for (const std::uint8_t node : nodes) {
+    add(canopen::cob_id(canopen::function_code::kHeartbeat, node));
+    add(canopen::cob_id(canopen::function_code::kEmcy, node));
+    add(canopen::cob_id(canopen::function_code::kSdoServerToClient, node));
+  }
+  for (int w = 0; w < canopen::kWheelCount; ++w) add(l.drive_tpdo1_cob_id(w));
+  add(l.localization_tpdo1_cob_id());
+  add(l.localization_tpdo2_cob_id());
+  return n;
 }
 
 ControlNode::ControlNode(const ControlNodeConfig& config, const model::VehicleParams<double>& vehicle,
@@ -84,34 +73,69 @@ ControlNode::ControlNode(const ControlNodeConfig& config, const model::VehiclePa
   const auto& l = config_.startup.layout;
   for (int w = 0; w < canopen::kWheelCount; ++w) emcy_.add_node(l.drive_node[w]);
   emcy_.add_node(l.localization_node);
+  master_heartbeat_.configure(l.master_node, l.master_heartbeat_ms);
+  supervisor_.configure(config_.max_missing_cycles);
 }
 
 void ControlNode::start(std::uint64_t now_us) {
+  if (active() || !supervisor_.start(now_us)) return;
   poll_us_ = now_us;
   counters_ = NodeCounters{};
+  refused_reported_ = 0;
   bus_state_ = hal::CanBusState::kErrorActive;  // a bus still bus-off fails at the loop's next report
   bus_state_since_us_ = now_us;
-  reason_[0] = '\0';
+  config_error_ = {};
   running_ = false;
   sync_number_ = 0;
   cycle_done_ = true;
-  missing_in_row_ = 0;
+  stop_requested_ = false;
+  network_started_ = false;
+  heartbeat_on_ = false;
+  sync_missed_seen_ = sync_.missed();
+  skipped_reported_ = 0;
+  sw_seen_ = 0;
+  heard_prev_ = 0;
+  stop_ = StopSequence{};
   heartbeat_.clear_nodes();
   emcy_.reset();
   theta_.reset();
+  phase_ = NodePhase::kStartup;
   if (const config::ConfigError e = config_.check(); !e.ok()) {
-    phase_ = NodePhase::kStartup;  // active, so that fail() stops the outputs
-    fail("invalid configuration", 0, 0, e.field, e.allowed);
+    config_error_ = e;
+    report(FaultCode::kConfigInvalid, 0, 0, 0, now_us);
     return;
   }
-  phase_ = NodePhase::kStartup;
+  heartbeat_on_ = true;
+  master_heartbeat_.start(now_us);
   startup_.start(now_us, tx_);
-  if (startup_.failed()) fail("start-up failed", 0, 0, canopen::to_string(startup_.error().kind));
+  if (startup_.failed()) report_startup_error(now_us);
+  report_refused(now_us);
+}
+
+bool ControlNode::reset(std::uint64_t now_us) {
+  if (active()) return false;
+  if (!supervisor_.reset(now_us)) return false;
+  phase_ = NodePhase::kIdle;
+  return true;
+}
+
+void ControlNode::request_stop(std::uint64_t now_us) {
+  if (!active() || stop_requested_) return;
+  stop_requested_ = true;
+  if (running_) return;  // the next complete feedback logs the final record, then the stop begins (run_cycle)
+  supervisor_.begin_stop(StopCause::kRequest, now_us);
+  follow_supervisor(now_us);
+  report_refused(now_us);
+}
+
+void ControlNode::report_sync_late(std::uint64_t late_us, std::uint64_t now_us) {
+  if (active()) report(FaultCode::kSyncLate, 0, clip32(late_us), 0, now_us);
 }
 
 std::uint64_t ControlNode::next_deadline_us() const {
-  if (sync_.running()) return sync_.next_due_us();
-  return poll_us_ + kStartupPollUs;
+  std::uint64_t due = sync_.running() ? sync_.next_due_us() : poll_us_ + kStartupPollUs;
+  if (heartbeat_on_ && active() && master_heartbeat_.next_due_us() < due) due = master_heartbeat_.next_due_us();
+  return due;
 }
 
 bool ControlNode::awaiting() const {
@@ -123,6 +147,148 @@ bool ControlNode::awaiting() const {
   return sync_number_ > 0 && !cycle_done_;
 }
 
+// ---- reports and the stop ---------------------------------------------------------------------------
+
+void ControlNode::report(FaultCode code, std::uint8_t node, std::uint32_t detail, std::uint32_t aux,
+                         std::uint64_t now_us) {
+  supervisor_.report(code, node, detail, aux, now_us);
+  follow_supervisor(now_us);
+}
+
+void ControlNode::report_refused(std::uint64_t now_us) {
+  if (counters_.tx_refused == refused_reported_) return;
+  const std::uint64_t n = counters_.tx_refused - refused_reported_;
+  refused_reported_ = counters_.tx_refused;
+  supervisor_.report(FaultCode::kFrameRefused, 0, tx_.last_refused_id(), clip32(n), now_us);  // a warning
+}
+
+void ControlNode::report_startup_error(std::uint64_t now_us) {
+  const canopen::StartupError& e = startup_.error();
+  const std::uint32_t object = object_aux(e.index, e.sub);
+  switch (e.kind) {
+    case canopen::StartupErrorKind::kBootUpTimeout: report(FaultCode::kBootUpTimeout, e.node, 0, 0, now_us); return;
+    case canopen::StartupErrorKind::kSdoFailed:
+      // aux: the object, and in bits 24..31 how the transfer ended (canopen::SdoStatus)
+      report(FaultCode::kSdoFailed, e.node, e.abort_code, object | (static_cast<std::uint32_t>(e.sdo_status) << 24),
+             now_us);
+      return;
+    case canopen::StartupErrorKind::kObjectMissing: report(FaultCode::kObjectMissing, e.node, e.abort_code, object, now_us); return;
+    case canopen::StartupErrorKind::kRatedTorqueZero: report(FaultCode::kRatedTorqueZero, e.node, 0, object, now_us); return;
+    case canopen::StartupErrorKind::kEnableTimeout:
+      report(FaultCode::kEnableTimeout, e.node, static_cast<std::uint32_t>(e.drive_state), 0, now_us);
+      return;
+    case canopen::StartupErrorKind::kMaxTorqueRange: report(FaultCode::kMaxTorqueRange, e.node, e.value, object, now_us); return;
+    case canopen::StartupErrorKind::kValueOutOfRange: report(FaultCode::kValueOutOfRange, e.node, e.value, object, now_us); return;
+    case canopen::StartupErrorKind::kScriptOverflow: report(FaultCode::kScriptOverflow, e.node, 0, 0, now_us); return;
+    case canopen::StartupErrorKind::kInvalidConfig:
+    case canopen::StartupErrorKind::kNone:
+      config_error_ = config_.startup.check();
+      report(FaultCode::kConfigInvalid, 0, 0, 0, now_us);
+      return;
+  }
+}
+
+void ControlNode::report_skipped_objects(std::uint64_t now_us) {
+  for (; skipped_reported_ < startup_.skipped_count(); ++skipped_reported_) {
+    const canopen::SkippedObject& s = startup_.skipped()[skipped_reported_];
+    report(FaultCode::kObjectSkipped, s.node, s.abort_code, object_aux(s.index, s.sub), now_us);
+  }
+}
+
+std::uint8_t ControlNode::drives_that_may_apply_torque() const {
+  std::uint8_t m = 0;
+  for (int w = 0; w < canopen::kWheelCount; ++w) {
+    const std::uint8_t bit = static_cast<std::uint8_t>(1u << w);
+    if ((sw_seen_ & bit) == 0 || !drive_may_apply_torque(last_sw_[w])) continue;
+    if (heartbeat_.timed_out(config_.startup.layout.drive_node[w])) continue;  // it cannot report
+    m = static_cast<std::uint8_t>(m | bit);
+  }
+  return m;
+}
+
+void ControlNode::follow_supervisor(std::uint64_t now_us) {
+  if (supervisor_.state() != SupervisorState::kStopping) return;
+  if (phase_ != NodePhase::kStopping) {
+    phase_ = NodePhase::kStopping;
+    stop_.begin(supervisor_.stop_reaction(), drives_that_may_apply_torque(), now_us, config_.stop_timeout_us,
+                config_.startup.controlword_retry_us);
+    send_zero_targets(hal::kNoTxDeadline);
+    // The period in progress is complete once the drives heard in the previous one have reported.
+    const std::uint8_t awaited = static_cast<std::uint8_t>(heard_prev_ & stop_.watched());
+    cycle_done_ = sync_number_ == 0 || (feedback_ & awaited) == awaited;
+  } else {
+    stop_.escalate(supervisor_.stop_reaction(), now_us);
+  }
+  step_stop(now_us);
+}
+
+void ControlNode::step_stop(std::uint64_t now_us) {
+  if (phase_ != NodePhase::kStopping) return;
+  stop_.update(now_us);
+  if (const std::uint8_t due = stop_.take_commands(now_us); due != 0) {
+    const std::uint16_t cw = canopen::controlword_of(stop_.drive_command());
+    for (int w = 0; w < canopen::kWheelCount; ++w)
+      if ((due >> w) & 1u) tx_.send(canopen::encode_controlword_rpdo(config_.startup.layout, w, cw), hal::kNoTxDeadline);
+  }
+  // A bus-off controller neither sends nor receives: no drive can confirm, the drives' own loss-of-master
+  // reaction (0x1016 / 0x6007, the target RPDO's deadline) stops them.
+  if (stop_.done() || bus_state_ == hal::CanBusState::kBusOff) finish_stop(now_us);
+}
+
+void ControlNode::finish_stop(std::uint64_t now_us) {
+  const auto& layout = config_.startup.layout;
+  const std::uint8_t unconfirmed = stop_.unconfirmed();
+  if (unconfirmed != 0) {
+    supervisor_.report(FaultCode::kStopUnconfirmed, 0, unconfirmed, 0, now_us);
+    // Its reaction: disable voltage to the drives that did not report, before the NMT stop (unless that was
+    // the stop's command already).
+    if (stop_.kind() != Reaction::kDisableVoltage) {
+      const std::uint16_t cw = canopen::controlword_of(canopen::Cia402Command::kDisableVoltage);
+      for (int w = 0; w < canopen::kWheelCount; ++w)
+        if ((unconfirmed >> w) & 1u) tx_.send(canopen::encode_controlword_rpdo(layout, w, cw), hal::kNoTxDeadline);
+    }
+  }
+  sync_.stop();
+  tx_.send(canopen::encode_nmt(canopen::NmtCommand::kStop, 0), hal::kNoTxDeadline);
+  const StopCause cause = supervisor_.stop_cause();
+  supervisor_.stop_finished(now_us);
+  if (supervisor_.state() == SupervisorState::kFault) {
+    phase_ = NodePhase::kFailed;
+  } else {
+    phase_ = cause == StopCause::kEndOfRun ? NodePhase::kFinished : NodePhase::kStopped;
+  }
+}
+
+bool ControlNode::send_targets(const std::int16_t permille[canopen::kWheelCount], std::uint64_t tx_deadline_us,
+                               hal::CanFrame* shared) {
+  const auto& layout = config_.startup.layout;
+  const std::uint8_t own = startup_.own_target_mask();
+  const hal::CanFrame f = canopen::encode_torque_targets_raw(layout, permille);
+  if (shared != nullptr) *shared = f;
+  bool queued = true;
+  if (own != 0x0F) queued = tx_.send(f, tx_deadline_us) && queued;
+  for (int w = 0; w < canopen::kWheelCount; ++w)
+    if ((own >> w) & 1u) queued = tx_.send(canopen::encode_own_target(layout, w, permille[w]), tx_deadline_us) && queued;
+  return queued;
+}
+
+void ControlNode::send_zero_targets(std::uint64_t tx_deadline_us) {
+  const std::int16_t zero[canopen::kWheelCount] = {0, 0, 0, 0};
+  send_targets(zero, tx_deadline_us, nullptr);
+}
+
+// ---- frames and time --------------------------------------------------------------------------------
+
+void ControlNode::on_heartbeat_event(const canopen::HeartbeatEvent& ev, std::uint64_t now_us) {
+  if (phase_ != NodePhase::kRunning) return;
+  if (ev.kind == canopen::HeartbeatEventKind::kBootUp) {
+    report(FaultCode::kNodeRebooted, ev.node, 0, 0, now_us);
+  } else if ((ev.kind == canopen::HeartbeatEventKind::kStateChanged || ev.kind == canopen::HeartbeatEventKind::kResumed) &&
+             ev.state != canopen::NmtState::kOperational) {
+    report(FaultCode::kNodeStateChanged, ev.node, static_cast<std::uint32_t>(ev.state), 0, now_us);
+  }
+}
+
 void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
   if (!active()) return;
   const auto& layout = config_.startup.layout;
@@ -130,21 +296,44 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
   if (emcy_.on_frame(frame, now_us)) {
     ++counters_.emcy;
     const std::uint8_t node = canopen::node_of(frame.identifier());
-    const canopen::EmcyRecord* r = emcy_.record(node);
-    if (r != nullptr && r->error_active()) fail("EMCY", node, r->last.error_code, nullptr);
+    if (const canopen::EmcyRecord* r = emcy_.record(node)) {
+      if (r->last_dlc < 8) {
+        ++counters_.short_emcy;
+        report(FaultCode::kShortEmcy, node, r->last_dlc, 0, now_us);
+      }
+      if (r->last.error_code != 0) report(FaultCode::kEmcy, node, r->last.error_code, r->last.error_register, now_us);
+    }
+    report_refused(now_us);
     return;
   }
   if (running_) {
     canopen::HeartbeatEvent ev;
-    if (heartbeat_.on_frame(frame, now_us, &ev)) return;
+    if (heartbeat_.on_frame(frame, now_us, &ev)) {
+      on_heartbeat_event(ev, now_us);
+      report_refused(now_us);
+      return;
+    }
+  } else if (phase_ == NodePhase::kStartup && startup_.phase() != canopen::StartupPhase::kWaitBootUp) {
+    // A node that boots again after its boot-up was seen has lost its configuration.
+    canopen::HeartbeatMessage hb;
+    if (canopen::decode_heartbeat(frame, hb) && hb.state == canopen::NmtState::kBootUp &&
+        (layout.wheel_of_node(hb.node) >= 0 || hb.node == layout.localization_node)) {
+      report(FaultCode::kNodeRebooted, hb.node, 0, 0, now_us);
+      report_refused(now_us);
+      return;
+    }
   }
 
-  // A drive's TPDO1 is decoded once, here: the sequencer's enable phase and the cycle both use it.
+  // A drive's TPDO1 is decoded once, here: the sequencer's enable phase, the stop and the cycle all use it.
   double rated[canopen::kWheelCount];
   for (int w = 0; w < canopen::kWheelCount; ++w) rated[w] = startup_.rated_torque_nm(w);
   int wheel = -1;
   canopen::DriveFeedback fb;
   const bool drive_feedback = canopen::decode_drive_feedback(layout, frame, rated, wheel, fb);
+  if (drive_feedback) {
+    last_sw_[wheel] = fb.statusword;
+    sw_seen_ = static_cast<std::uint8_t>(sw_seen_ | (1u << wheel));
+  }
 
   if (phase_ == NodePhase::kStartup) {
     if (drive_feedback) {
@@ -152,20 +341,45 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
     } else {
       startup_.on_frame(frame, now_us, tx_);
     }
+    report_skipped_objects(now_us);
     if (startup_.failed()) {
-      fail("start-up failed", startup_.error().node, 0, canopen::to_string(startup_.error().kind));
+      report_startup_error(now_us);
+      report_refused(now_us);
       return;
     }
-    if (startup_.sync_required() && !sync_.running()) sync_.start(now_us);
+    if (startup_.sync_required() && !sync_.running()) {
+      sync_.start(now_us);
+      network_started_ = true;
+    }
+    if (startup_.operational()) supervisor_.startup_complete(now_us);
   }
 
-  if (sync_number_ == 0 || cycle_done_) return;
+  if (phase_ == NodePhase::kStopping) {
+    if (drive_feedback && sync_number_ > 0) {
+      feedback_ = static_cast<std::uint8_t>(feedback_ | (1u << wheel));
+      const std::uint8_t awaited = static_cast<std::uint8_t>(heard_prev_ & stop_.watched());
+      if ((feedback_ & awaited) == awaited) cycle_done_ = true;
+      stop_.on_statusword(wheel, fb.statusword);
+      step_stop(now_us);
+    }
+    report_refused(now_us);
+    return;
+  }
+
+  if (sync_number_ == 0 || cycle_done_) {
+    report_refused(now_us);
+    return;
+  }
   if (drive_feedback) {
     drive_fb_[wheel] = fb;
     feedback_ = static_cast<std::uint8_t>(feedback_ | (1u << wheel));
     if (running_ && canopen::decode_statusword(fb.statusword) != canopen::Cia402State::kOperationEnabled) {
-      fail("drive left operation enabled", layout.drive_node[wheel], fb.statusword,
-           canopen::to_string(canopen::decode_statusword(fb.statusword)));
+      report(FaultCode::kDriveLeftOperationEnabled, layout.drive_node[wheel], fb.statusword, 0, now_us);
+      if (phase_ == NodePhase::kStopping) {
+        stop_.on_statusword(wheel, fb.statusword);
+        step_stop(now_us);
+      }
+      report_refused(now_us);
       return;
     }
   } else if (canopen::decode_localization_pose(layout, frame, loc_)) {
@@ -180,6 +394,7 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
     running_ = true;
     k0_sync_ = sync_number_;
     phase_ = NodePhase::kRunning;
+    supervisor_.tracking_started(now_us);
     const std::uint64_t timeout_us = static_cast<std::uint64_t>(layout.heartbeat_timeout_ms) * 1000u;
     for (int w = 0; w < canopen::kWheelCount; ++w) heartbeat_.add_node(layout.drive_node[w], timeout_us);
     heartbeat_.add_node(layout.localization_node, timeout_us);
@@ -189,65 +404,105 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
   } else {
     cycle_done_ = true;  // an enable-phase SYNC: the sequencer has seen the statuswords
   }
+  report_refused(now_us);
 }
 
 void ControlNode::on_time(std::uint64_t now_us) {
   poll_us_ = now_us;
   if (!active()) return;
+  if (heartbeat_on_ &&
+      master_heartbeat_.process(now_us, network_started_ ? canopen::NmtState::kOperational : canopen::NmtState::kPreOperational,
+                                tx_) > 0)
+    ++counters_.master_heartbeats;
   if (phase_ == NodePhase::kStartup) {
     startup_.process(now_us, tx_);
+    report_skipped_objects(now_us);
     if (startup_.failed()) {
-      const canopen::StartupError& e = startup_.error();
-      fail("start-up failed", e.node, 0, canopen::to_string(e.kind));
+      report_startup_error(now_us);
+      report_refused(now_us);
       return;
     }
-    if (startup_.sync_required() && !sync_.running()) sync_.start(now_us);
+    if (startup_.sync_required() && !sync_.running()) {
+      sync_.start(now_us);
+      network_started_ = true;
+    }
   }
-  if (running_) {
+  if (running_ && active()) {
     canopen::HeartbeatEvent ev[canopen::kWheelCount + 1];
     const int n = heartbeat_.check_timeouts(now_us, ev, canopen::kWheelCount + 1);
     for (int i = 0; i < n; ++i) {
       if (ev[i].kind != canopen::HeartbeatEventKind::kTimeout) continue;
       ++counters_.heartbeat_timeouts;
-      fail("heartbeat timeout", ev[i].node, 0, nullptr);
-      return;
+      const int w = config_.startup.layout.wheel_of_node(ev[i].node);
+      if (w >= 0) stop_.unwatch(static_cast<std::uint8_t>(1u << w));
+      report(FaultCode::kHeartbeatTimeout, ev[i].node, 0, 0, now_us);
     }
   }
-  if (sync_.running() && now_us >= sync_.next_due_us()) send_sync(now_us);
+  if (active() && sync_.running() && now_us >= sync_.next_due_us()) send_sync(now_us);
+  step_stop(now_us);  // the stop's bound and its repeated commands
+  report_refused(now_us);
 }
 
 void ControlNode::on_bus_state(hal::CanBusState state, std::uint64_t now_us) {
   if (state == bus_state_) return;
   bus_state_ = state;
   bus_state_since_us_ = now_us;
-  if (state == hal::CanBusState::kErrorPassive) ++counters_.error_passive;
+  if (state == hal::CanBusState::kErrorPassive) {
+    ++counters_.error_passive;
+    if (active()) report(FaultCode::kErrorPassive, 0, 0, 0, now_us);
+  }
   if (state == hal::CanBusState::kBusOff) {
     ++counters_.bus_off;
-    fail("CAN bus-off", 0, 0, nullptr);
+    if (active()) report(FaultCode::kBusOff, 0, 0, 0, now_us);
   }
+  report_refused(now_us);
 }
 
 void ControlNode::send_sync(std::uint64_t now_us) {
-  if (sync_number_ > 0 && !cycle_done_) {
-    ++counters_.missing_feedback;
-    if (running_ && ++missing_in_row_ >= config_.max_missing_cycles) {
-      std::uint32_t missing = static_cast<std::uint32_t>(feedback_bit::kComplete & ~feedback_);
-      fail("feedback missing", 0, missing, "cycles in a row without complete feedback");
-      return;
+  if (sync_number_ > 0) {
+    heard_prev_ = static_cast<std::uint8_t>(feedback_ & 0x0F);
+    if (!cycle_done_ && phase_ != NodePhase::kStopping) {
+      ++counters_.missing_feedback;
+      if (running_ && stop_requested_) {
+        // The stop was requested and the cycle that would have logged it never completed: stop without it.
+        supervisor_.begin_stop(StopCause::kRequest, now_us);
+        follow_supervisor(now_us);
+      } else if (running_) {
+        const std::uint32_t missing = static_cast<std::uint32_t>(feedback_bit::kComplete & ~feedback_);
+        supervisor_.cycle_missing(missing, now_us);
+        follow_supervisor(now_us);
+      }
+      if (!active()) return;
     }
   }
   if (sync_.process(now_us, tx_) == 0) return;
+  const std::uint64_t skipped = sync_.missed() - sync_missed_seen_;
+  sync_missed_seen_ = sync_.missed();
   ++sync_number_;
   ++counters_.syncs_sent;
   last_sync_us_ = now_us;
   feedback_ = 0;
   cycle_done_ = false;
+  if (running_) supervisor_.set_cycle(sync_number_ - k0_sync_);
+  if (skipped > 0) {
+    counters_.sync_skipped += skipped;
+    if (phase_ == NodePhase::kRunning) {
+      supervisor_.sync_periods_skipped(skipped, now_us);
+      follow_supervisor(now_us);
+    }
+  }
+  if (phase_ == NodePhase::kStopping) {
+    // Zero targets every period (they keep the drives' target deadline fed while they stop), and the period
+    // is complete once the drives still watched that reported in the last one have reported.
+    send_zero_targets(hal::kNoTxDeadline);
+    cycle_done_ = (heard_prev_ & stop_.watched()) == 0;
+  }
 }
 
 void ControlNode::run_cycle(std::uint64_t now_us) {
   const auto& layout = config_.startup.layout;
   cycle_done_ = true;
-  missing_in_row_ = 0;
+  supervisor_.cycle_complete();
   ++counters_.cycles;
   const double T_s = static_cast<double>(config_.period_us) * 1e-6;
 
@@ -261,22 +516,31 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
   const double theta = theta_.update(theta_bam_);
   r.measured << loc_.x_m, loc_.y_m, theta, loc_.vx_mps, loc_.vy_mps, loc_.omega_radps;
   r.ref = trajectory_.sample(r.t_s);
+  supervisor_.set_cycle(r.k);
 
-  if (r.k >= config_.cycles) {
+  if (r.k >= config_.cycles || stop_requested_) {
     r.final = true;
+    r.stop = r.k < config_.cycles;
     r.control = controller_.evaluate(r.ref, r.measured, controller_.state(), nullptr);
     if (observer_ != nullptr) observer_->on_cycle(r);
-    finish_run();
+    supervisor_.begin_stop(r.stop ? StopCause::kRequest : StopCause::kEndOfRun, now_us);
+    follow_supervisor(now_us);
     return;
   }
   if (r.k == 0) controller_.reset(r.ref, r.measured);
   r.control = controller_.step(r.ref, r.measured, T_s);
+  // The supervisor judges the output before it reaches the drives: a non-finite one stops the robot.
+  if (stops(supervisor_.controller_output(r.control.status, finite(r.control.u[0]) && finite(r.control.u[1]), now_us))) {
+    if (observer_ != nullptr) observer_->on_cycle(r);
+    follow_supervisor(now_us);
+    return;
+  }
   const model::WheelTorques<double> wt = model::side_forces_to_wheel_torques(
       vehicle_, model::inputs_to_side_forces(vehicle_, r.control.u[0], r.control.u[1]));  // eq. (9)
   double torque[canopen::kWheelCount], rated[canopen::kWheelCount];
   for (int w = 0; w < canopen::kWheelCount; ++w) {
     rated[w] = startup_.rated_torque_nm(w);
-    const double limit = static_cast<double>(config_.startup.max_torque_permille) * 1e-3 * rated[w];
+    const double limit = startup_.torque_limit_nm(w);  // 0x6072 as written to the drive
     torque[w] = wt.nm[w];
     if (torque[w] > limit) {
       torque[w] = limit;
@@ -287,55 +551,18 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
     }
   }
   if (r.torque_clamped) ++counters_.torque_clamps;
-  const hal::CanFrame f = canopen::encode_torque_targets(layout, torque, rated, &r.torque_saturated);
-  tx_.send(f, sync_.next_due_us());  // stale once the next SYNC is due
+  std::int16_t permille[canopen::kWheelCount];
+  for (int w = 0; w < canopen::kWheelCount; ++w)
+    permille[w] = canopen::torque_to_permille(torque[w], rated[w], &r.torque_saturated);
+  hal::CanFrame f;
+  const bool queued = send_targets(permille, sync_.next_due_us(), &f);  // stale once the next SYNC is due
   ++counters_.targets_sent;
   last_targets_us_ = now_us;
-  std::int16_t permille[canopen::kWheelCount];
   canopen::decode_torque_targets_raw(layout, f, permille);
   for (int w = 0; w < canopen::kWheelCount; ++w) r.torque_command.nm[w] = canopen::permille_to_torque(permille[w], rated[w]);
   if (observer_ != nullptr) observer_->on_cycle(r);
-}
-
-void ControlNode::send_zero_targets() {
-  const std::int16_t zero[canopen::kWheelCount] = {0, 0, 0, 0};
-  tx_.send(canopen::encode_torque_targets_raw(config_.startup.layout, zero), hal::kNoTxDeadline);
-}
-
-void ControlNode::stop_outputs(bool quick_stop) {
-  const auto& layout = config_.startup.layout;
-  sync_.stop();
-  send_zero_targets();
-  const canopen::Cia402Command c = quick_stop ? canopen::Cia402Command::kQuickStop : canopen::Cia402Command::kDisableVoltage;
-  for (int w = 0; w < canopen::kWheelCount; ++w)
-    tx_.send(canopen::encode_controlword_rpdo(layout, w, canopen::controlword_of(c)), hal::kNoTxDeadline);
-  tx_.send(canopen::encode_nmt(canopen::NmtCommand::kStop, 0), hal::kNoTxDeadline);
-}
-
-void ControlNode::finish_run() {
-  stop_outputs(false);
-  phase_ = NodePhase::kFinished;
-}
-
-void ControlNode::fail(const char* what, std::uint8_t node, std::uint32_t code, const char* detail,
-                       const char* allowed) {
-  if (!active()) return;
-  Text t(reason_, kReasonCapacity);
-  t.str(what);
-  if (node != 0) t.str(" (node ").dec(node).str(")");
-  if (code != 0) t.str(" code ").hex(code, code > 0xFFFFu ? 8 : 4);
-  if (detail != nullptr) t.str(": ").str(detail);
-  if (allowed != nullptr) t.str(" must be ").str(allowed);
-  if (running_) t.str(" at cycle ").dec(sync_number_ - k0_sync_);
-  if (startup_.failed()) {
-    const canopen::StartupError& e = startup_.error();
-    if (e.index != 0) t.str(", object ").hex(e.index, 4).str(":").hex(e.sub, 2);
-    if (e.kind == canopen::StartupErrorKind::kSdoFailed)
-      t.str(", SDO ").str(canopen::to_string(e.sdo_status)).str(" abort ").hex(e.abort_code, 8);
-    if (e.kind == canopen::StartupErrorKind::kEnableTimeout) t.str(", drive state ").str(canopen::to_string(e.drive_state));
-  }
-  stop_outputs(true);
-  phase_ = NodePhase::kFailed;
+  supervisor_.targets_offered(queued, now_us);
+  follow_supervisor(now_us);
 }
 
 }  // namespace skid::app

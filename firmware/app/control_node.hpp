@@ -2,23 +2,27 @@
 // OS, heap or exceptions. Frames come in through on_frame(), time through on_time(); frames go out
 // through a canopen::FrameSink. The node
 //   - runs the start-up (canopen::StartupSequencer: NMT reset, boot-ups, SDO configuration, NMT start,
-//     CiA 402 enable) and, from the enable phase on, the SYNC producer (period T);
+//     CiA 402 enable) and, from the enable phase on, the SYNC producer (period T); from start() on it
+//     produces the master's heartbeat (0x700 + master node, every master_heartbeat_ms), which the drives
+//     watch (0x1016) to stop on their own when the master goes silent;
 //   - assembles each cycle's feedback: the four drive TPDO1 (statusword, torque, velocity) and the
 //     localization TPDO1/2 (X, Y, theta, vx, vy, omega) that answer the current SYNC; theta is unwrapped;
 //   - on complete feedback of SYNC k (k counted from the run start, the first SYNC at which all four
 //     drives report operation enabled, docs/timing.md): reference = trajectory.sample(t_k), t_k = k T,
 //     u = controller.step(ref, measured, T), u -> side forces -> wheel torques (eq. 9, model/input_map),
-//     clamped to 0x6072, encoded in the shared target RPDO 0x200 and sent with the next SYNC's due time
-//     as its transmit deadline (the targets are stale after it); the SYNC's own deadline is the grid
-//     time after it (canopen::SyncProducer); start-up and stop frames have none;
-//   - after `cycles` periods logs the final state (controller evaluated, not stepped), sends zero
-//     targets, disables the drives (CiA 402 disable voltage) and stops all nodes (NMT stop);
-//   - on a fault (heartbeat timeout, EMCY with an error code, a drive leaving operation enabled,
-//     feedback missing for max_missing_cycles cycles in a row, a start-up error, the CAN controller
-//     bus-off) sends zero targets, quick stop to every drive and NMT stop, and enters kFailed with a
-//     reason text;
-//   - learns the CAN controller's error state from its loop (on_bus_state, every iteration): bus-off
-//     is a fault, entering error-passive is counted.
+//     clamped to each drive's 0x6072, encoded in the shared target RPDO 0x200 (and in the own target RPDO
+//     0x300 + node of a drive without dummy mapping) and sent with the next SYNC's due time as its transmit
+//     deadline (the targets are stale after it); the SYNC's own deadline is the grid time after it
+//     (canopen::SyncProducer); start-up and stop frames have none;
+//   - leaves every decision about faults to its supervisor (app/supervisor.hpp): it reports what it detects
+//     (EMCY of any length, heartbeat timeout, boot-up or state change of a node, a drive leaving operation
+//     enabled, missing feedback, SYNC periods the loop skipped, refused targets, bus-off and error-passive,
+//     the controller's status, the start-up's errors) and carries out the stop the supervisor decides
+//     (app/stop_sequence.hpp): zero torque targets, the drive command, the drives' confirmation (SYNC keeps
+//     running so that they report), NMT stop;
+//   - after `cycles` periods logs the final state (controller evaluated, not stepped) and stops the robot
+//     with a controlled stop, as it does on request_stop() (the signal handlers of skid-fw), logging the
+//     final state at the next complete feedback.
 // Lock-step hosts advance simulated time only while awaiting() is false (docs/timing.md).
 //
 // Scalar type: the node works in double (the bus codecs of canopen/robot_bus_layout.hpp are double);
@@ -28,8 +32,12 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "app/fault.hpp"
+#include "app/stop_sequence.hpp"
+#include "app/supervisor.hpp"
 #include "canopen/301/emcy.hpp"
 #include "canopen/301/heartbeat_consumer.hpp"
+#include "canopen/301/heartbeat_producer.hpp"
 #include "canopen/301/sync.hpp"
 #include "canopen/402/cia402.hpp"
 #include "canopen/frame_sink.hpp"
@@ -38,6 +46,7 @@
 #include "config/config_error.hpp"
 #include "control/tracking_controller.hpp"
 #include "hal/can_bus.hpp"
+#include "hal/can_filter.hpp"
 #include "model/input_map.hpp"
 #include "model/vehicle_params.hpp"
 #include "trajectory/any_trajectory.hpp"
@@ -45,17 +54,20 @@
 namespace skid::app {
 
 struct ControlNodeConfig {
-  canopen::StartupConfig startup;  ///< layout (node IDs, actuation delay), timeouts, 0x6072
+  canopen::StartupConfig startup;  ///< layout (node IDs, actuation delay), timeouts, 0x6072, the drives' objects
   std::uint32_t period_us = 2000;  ///< T, the SYNC period (0x1006)
   std::uint64_t cycles = 0;        ///< run length K in periods: cycles 0..K-1 control, K logs and stops
   /// Real-time: the cycle's feedback is late when it completes more than this after the SYNC.
   std::uint32_t feedback_deadline_us = 1000;
   std::uint32_t max_missing_cycles = 3;  ///< consecutive cycles without complete feedback -> failed
+  /// The stop: how long the node waits for the drives to report that they stopped before NMT stop.
+  std::uint64_t stop_timeout_us = 500000;
 
   config::ConfigError check() const;
 };
 
-enum class NodePhase : std::uint8_t { kIdle = 0, kStartup, kRunning, kFinished, kFailed };
+/// kStopping: the stop sequence runs (SYNC goes on, the drives report); kStopped: stopped on request.
+enum class NodePhase : std::uint8_t { kIdle = 0, kStartup, kRunning, kFinished, kFailed, kStopping, kStopped };
 const char* to_string(NodePhase p);
 
 /// Bits of CycleRecord::feedback: drive TPDO1 of wheel w is bit w, localization TPDO1 bit 4, TPDO2 bit 5.
@@ -79,6 +91,7 @@ struct CycleRecord {
   std::uint8_t feedback = 0;      ///< feedback_bit mask received for this SYNC
   bool late = false;              ///< feedback completed after feedback_deadline_us
   std::uint16_t statusword[canopen::kWheelCount] = {0, 0, 0, 0};
+  bool stop = false;              ///< final record of a run stopped before its end (request_stop())
 };
 
 class CycleObserver {
@@ -101,11 +114,19 @@ struct NodeCounters {
   std::uint64_t tx_refused = 0;        ///< frames of the node the sink refused (deadline passed, bus-off, queue full)
   std::uint64_t error_passive = 0;     ///< times the CAN controller entered error-passive
   std::uint64_t bus_off = 0;           ///< times the CAN controller entered bus-off
+  std::uint64_t short_emcy = 0;        ///< of emcy: frames shorter than 8 bytes
+  std::uint64_t sync_skipped = 0;      ///< SYNC periods the loop was too late for (SyncProducer::missed())
+  std::uint64_t master_heartbeats = 0; ///< heartbeats the master produced
 };
+
+/// The frames the node consumes, as kernel receive filters: boot-up / heartbeat and EMCY of the five nodes,
+/// their SDO responses, the drives' TPDO1 and the localization TPDO1 / TPDO2 (not the drives' position
+/// frames: the node does not use them). Returns the number written (at most kReceiveFilterCount).
+inline constexpr std::size_t kReceiveFilterCount = 21;
+std::size_t receive_filters(const canopen::RobotBusLayout& layout, hal::CanFilter* out, std::size_t capacity);
 
 class ControlNode {
  public:
-  static constexpr std::size_t kReasonCapacity = 160;
   static constexpr std::uint64_t kStartupPollUs = 1000;  ///< start-up timeouts are checked every millisecond
 
   ControlNode(const ControlNodeConfig& config, const model::VehicleParams<double>& vehicle,
@@ -113,9 +134,20 @@ class ControlNode {
               canopen::FrameSink& sink);
 
   void set_observer(CycleObserver* observer) { observer_ = observer; }
+  /// Every supervisor transition and fault report, in order.
+  void set_supervisor_observer(SupervisorObserver* observer) { supervisor_.set_observer(observer); }
 
-  /// Starts the start-up sequence (sends NMT reset communication).
+  /// Starts the start-up sequence (sends NMT reset communication). A node whose supervisor has a latched
+  /// fault stays as it is until reset().
   void start(std::uint64_t now_us);
+  /// Clears the supervisor's latched faults after a run has ended (kFinished, kFailed, kStopped); false while
+  /// active. The next start() begins a new run.
+  bool reset(std::uint64_t now_us);
+  /// A controlled stop on request (an operator, a signal): while running, the next complete feedback is logged
+  /// as the final record and the stop begins; before the run it begins at once. Idempotent.
+  void request_stop(std::uint64_t now_us);
+  /// The real-time loop sent a SYNC late_us after its grid time, beyond its slack: a warning (kSyncLate).
+  void report_sync_late(std::uint64_t late_us, std::uint64_t now_us);
   /// Feeds a received frame (now_us: receive time on the firmware clock).
   void on_frame(const hal::CanFrame& frame, std::uint64_t now_us);
   /// Time has reached now_us: timeouts, SYNC when due. Call at next_deadline_us() at the latest.
@@ -130,10 +162,17 @@ class ControlNode {
   std::uint64_t bus_state_since_us() const { return bus_state_since_us_; }  ///< when it was first reported
 
   NodePhase phase() const { return phase_; }
-  bool active() const { return phase_ == NodePhase::kStartup || phase_ == NodePhase::kRunning; }
-  const char* reason() const { return reason_; }  ///< why kFailed ("" otherwise)
+  bool active() const {
+    return phase_ == NodePhase::kStartup || phase_ == NodePhase::kRunning || phase_ == NodePhase::kStopping;
+  }
+  /// The decisions: state, the first fault (why kFailed), latches and counts of every code.
+  const Supervisor& supervisor() const { return supervisor_; }
+  /// The configuration's error when the first fault is kConfigInvalid.
+  const config::ConfigError& config_error() const { return config_error_; }
+  const StopSequence& stop_sequence() const { return stop_; }
   /// When on_time() must be called next: the next SYNC while SYNC runs, else kStartupPollUs after the last
-  /// on_time() (frames do not move it, so that they cannot postpone the start-up timeouts).
+  /// on_time() (frames do not move it, so that they cannot postpone the start-up timeouts); the master's next
+  /// heartbeat when that is earlier.
   std::uint64_t next_deadline_us() const;
   /// True while a response is outstanding (boot-ups, an SDO reply, the current SYNC's feedback): a
   /// lock-step host must deliver frames, not advance time.
@@ -150,12 +189,21 @@ class ControlNode {
  private:
   void send_sync(std::uint64_t now_us);
   void run_cycle(std::uint64_t now_us);
-  void finish_run();
-  /// Ends the run: "what (node N) code 0x..: detail must be allowed at cycle k", the parts that are given.
-  void fail(const char* what, std::uint8_t node, std::uint32_t code, const char* detail,
-            const char* allowed = nullptr);
-  void stop_outputs(bool quick_stop);
-  void send_zero_targets();
+  /// Reports to the supervisor and carries out what it decides (a stop begins or escalates).
+  void report(FaultCode code, std::uint8_t node, std::uint32_t detail, std::uint32_t aux, std::uint64_t now_us);
+  void report_startup_error(std::uint64_t now_us);
+  void report_skipped_objects(std::uint64_t now_us);
+  void on_heartbeat_event(const canopen::HeartbeatEvent& ev, std::uint64_t now_us);
+  /// Follows the supervisor: begins the stop sequence when it entered kStopping, escalates it.
+  void follow_supervisor(std::uint64_t now_us);
+  void step_stop(std::uint64_t now_us);
+  void finish_stop(std::uint64_t now_us);
+  /// The targets in per mille on the wire: the shared frame and the own frames of the drives that need them.
+  /// Returns whether every frame was queued; `shared` (may be null) gets the shared frame.
+  bool send_targets(const std::int16_t permille[canopen::kWheelCount], std::uint64_t tx_deadline_us,
+                    hal::CanFrame* shared);
+  void send_zero_targets(std::uint64_t tx_deadline_us);
+  std::uint8_t drives_that_may_apply_torque() const;
 
   /// Every frame of the node and of its services goes out through this port; a frame the sink refuses
   /// is counted in NodeCounters::tx_refused.
@@ -165,13 +213,19 @@ class ControlNode {
     bool send(const hal::CanFrame& frame, std::uint64_t tx_deadline_us) override {
       if (sink_.send(frame, tx_deadline_us)) return true;
       ++refused_;
+      last_refused_id_ = frame.identifier();
       return false;
     }
+    std::uint32_t last_refused_id() const { return last_refused_id_; }
 
    private:
     canopen::FrameSink& sink_;
     std::uint64_t& refused_;
+    std::uint32_t last_refused_id_ = 0;
   };
+  /// Reports the frames refused since the last call as one warning (kFrameRefused).
+  void report_refused(std::uint64_t now_us);
+  std::uint64_t refused_reported_ = 0;
 
   ControlNodeConfig config_;
   model::VehicleParams<double> vehicle_;
@@ -182,13 +236,16 @@ class ControlNode {
   canopen::StartupSequencer startup_;
   canopen::SyncProducer sync_;
   canopen::HeartbeatConsumer<canopen::kWheelCount + 1> heartbeat_;
+  canopen::HeartbeatProducer master_heartbeat_;
   canopen::EmcyConsumer<canopen::kWheelCount + 1> emcy_;
   canopen::ThetaUnwrapper theta_;
+  Supervisor supervisor_;
+  StopSequence stop_;
 
   NodePhase phase_ = NodePhase::kIdle;
   hal::CanBusState bus_state_ = hal::CanBusState::kErrorActive;
   std::uint64_t bus_state_since_us_ = 0;
-  char reason_[kReasonCapacity] = {};
+  config::ConfigError config_error_;
   NodeCounters counters_;
   TxPort tx_;
   std::uint64_t poll_us_ = 0;  ///< the last on_time() (or start()): start-up polls follow it, not the frames
@@ -199,12 +256,19 @@ class ControlNode {
   std::uint64_t last_targets_us_ = 0;
   std::uint8_t feedback_ = 0;
   bool cycle_done_ = true;          ///< the current SYNC's cycle has run (or no SYNC yet)
-  std::uint32_t missing_in_row_ = 0;
   canopen::DriveFeedback drive_fb_[canopen::kWheelCount];
   canopen::LocalizationState loc_;
   std::int16_t theta_bam_ = 0;
   bool running_ = false;            ///< k0 found
   std::uint64_t k0_sync_ = 0;
+  bool stop_requested_ = false;
+  bool network_started_ = false;    ///< NMT start sent: the master's heartbeat reports operational
+  bool heartbeat_on_ = false;       ///< the master's heartbeat is produced (from a valid start() on)
+  std::uint64_t sync_missed_seen_ = 0;  ///< SyncProducer::missed() already reported
+  std::size_t skipped_reported_ = 0;    ///< start-up skipped objects already reported
+  std::uint16_t last_sw_[canopen::kWheelCount] = {0, 0, 0, 0};  ///< the last statusword of each drive
+  std::uint8_t sw_seen_ = 0;        ///< bit w: a statusword of drive w was received
+  std::uint8_t heard_prev_ = 0;     ///< drive feedback bits received in the previous SYNC period
 };
 
 }  // namespace skid::app

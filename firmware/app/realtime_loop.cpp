@@ -26,14 +26,20 @@ constexpr std::uint64_t kNoDeadline = UINT64_MAX;
 
 class Loop {
  public:
-  Loop(ControlNode& node, hal::CanBus& bus, hal::Clock& clock, const RealtimeLoopConfig& config, RealtimeStats& stats)
-      : node_(node), bus_(bus), clock_(clock), config_(config), stats_(stats),
+  Loop(ControlNode& node, hal::CanBus& bus, hal::Clock& clock, const RealtimeLoopConfig& config, RealtimeStats& stats,
+       const StopSource* stop_source)
+      : node_(node), bus_(bus), clock_(clock), config_(config), stats_(stats), stop_source_(stop_source),
         period_us_(node.config().period_us) {}
 
   RealtimeOutcome run() {
     stats_.reset(config_.bin_us(period_us_));
     node_.start(clock_.now_us());
     while (node_.active()) {
+      if (!stop_passed_ && stop_source_ != nullptr && stop_source_->stop_requested()) {
+        stop_passed_ = true;
+        node_.request_stop(clock_.now_us());
+        if (!node_.active()) break;
+      }
       node_.on_bus_state(bus_.state(), clock_.now_us());
       if (!node_.active()) break;
       const std::uint64_t due = node_.next_deadline_us();
@@ -52,7 +58,11 @@ class Loop {
       }
       hand_over_frames(due);
     }
-    return node_.phase() == NodePhase::kFinished ? RealtimeOutcome::kFinished : RealtimeOutcome::kNodeFailed;
+    switch (node_.phase()) {
+      case NodePhase::kFinished: return RealtimeOutcome::kFinished;
+      case NodePhase::kStopped: return RealtimeOutcome::kStopped;
+      default: return RealtimeOutcome::kNodeFailed;
+    }
   }
 
  private:
@@ -62,7 +72,10 @@ class Loop {
     if (node_.counters().syncs_sent == syncs) return;  // a start-up poll, or the node stopped
     const std::uint64_t late_us = node_.last_sync_us() - due;  // a SYNC is sent at its grid time or after
     stats_.sync_jitter.add(late_us);
-    if (late_us > config_.deadline_slack_us) ++stats_.deadline_misses;
+    if (late_us > config_.deadline_slack_us) {
+      ++stats_.deadline_misses;
+      node_.report_sync_late(late_us, clock_.now_us());
+    }
     if (holding_) ++stats_.syncs_with_backlog;
   }
 
@@ -102,6 +115,8 @@ class Loop {
   hal::Clock& clock_;
   const RealtimeLoopConfig& config_;
   RealtimeStats& stats_;
+  const StopSource* stop_source_;
+  bool stop_passed_ = false;
   const std::uint32_t period_us_;
   hal::CanFrame held_{};
   bool holding_ = false;
@@ -110,10 +125,10 @@ class Loop {
 }  // namespace
 
 RealtimeOutcome run_realtime(ControlNode& node, hal::CanBus& bus, hal::Clock& clock, const RealtimeLoopConfig& config,
-                             RealtimeStats* stats) {
-  if (stats != nullptr) return Loop(node, bus, clock, config, *stats).run();
+                             RealtimeStats* stats, const StopSource* stop_source) {
+  if (stats != nullptr) return Loop(node, bus, clock, config, *stats, stop_source).run();
   RealtimeStats local;
-  return Loop(node, bus, clock, config, local).run();
+  return Loop(node, bus, clock, config, local, stop_source).run();
 }
 
 }  // namespace skid::app

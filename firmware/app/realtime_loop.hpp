@@ -4,6 +4,7 @@
 //
 //   node.start(now)
 //   while the node is active:
+//     a stop was requested (stop_source) -> node.request_stop() (once);
 //     tell the node the bus's error state (node.on_bus_state);
 //     due = node.next_deadline_us()            (the next SYNC once SYNC runs; a start-up poll before)
 //     now >= due        -> node.on_time(now)  (sends the SYNC; timeouts); before a start-up poll (no SYNC
@@ -25,14 +26,16 @@
 //
 // Statistics (RealtimeStats) are kept without allocation: the SYNC jitter (send time minus its grid
 // time), the cycle latency (SYNC sent -> targets sent) as fixed-bin histograms, overruns (latency > T),
-// deadline misses (a SYNC later than deadline_slack_us). Late and missing feedback are the node's
-// counters (ControlNode::counters()), refused transmissions too (NodeCounters::tx_refused).
+// deadline misses (a SYNC later than deadline_slack_us, reported to the node: a warning of its supervisor).
+// Late and missing feedback are the node's counters (ControlNode::counters()), refused transmissions too
+// (NodeCounters::tx_refused); SYNC periods the loop was too late for count as cycles without feedback there.
 #pragma once
 
 #include <cstdint>
 
 #include "app/control_node.hpp"
 #include "app/duration_histogram.hpp"
+#include "app/stop_source.hpp"
 #include "config/config_error.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/clock.hpp"
@@ -71,12 +74,14 @@ struct RealtimeStats {
 
 enum class RealtimeOutcome : std::uint8_t {
   kFinished = 0,  ///< the node finished the run
-  kNodeFailed,    ///< the node failed (node.reason())
+  kNodeFailed,    ///< the node failed (node.supervisor().first_fault())
+  kStopped,       ///< stopped on request, the stop completed without a fault
 };
 
 /// Runs the node from start() to the end of the run (or its failure) on the clock. stats may be null; it
-/// is reset at the start. The config must pass check().
+/// is reset at the start. The config must pass check(). stop_source (may be null) is polled every
+/// iteration (a wait that a signal interrupts returns early).
 RealtimeOutcome run_realtime(ControlNode& node, hal::CanBus& bus, hal::Clock& clock, const RealtimeLoopConfig& config,
-                             RealtimeStats* stats = nullptr);
+                             RealtimeStats* stats = nullptr, const StopSource* stop_source = nullptr);
 
 }  // namespace skid::app

@@ -24,6 +24,9 @@ config::ConfigError CanConfig::check() const {
     for (std::size_t j = 0; j < i; ++j) clash = clash || drive_node_ids[j] == drive_node_ids[i];
     if (clash) return config::rule_violation(params(), "drive_node_ids", static_cast<int>(i));
   }
+  bool master_clash = master_node_id == localization_node_id;
+  for (const std::uint8_t d : drive_node_ids) master_clash = master_clash || d == master_node_id;
+  if (master_clash) return config::rule_violation(params(), "master_node_id");
   return {};
 }
 
@@ -35,9 +38,20 @@ config::ConfigError RobotConfig::check() const {
         .in_section("trajectory");
   if (!(supervisor.heartbeat_timeout_ms > can.heartbeat_producer_ms))
     return config::rule_violation(SupervisorConfig::params(), "heartbeat_timeout_ms").in_section("supervisor");
+  if (!(supervisor.master_heartbeat_timeout_ms > can.master_heartbeat_ms))
+    return config::rule_violation(SupervisorConfig::params(), "master_heartbeat_timeout_ms").in_section("supervisor");
+  if (target_deadline_ms(*this) > 0xFFFFu)  // the drives' target RPDO event timer, UNSIGNED16 ms
+    return config::rule_violation(SupervisorConfig::params(), "max_missing_cycles").in_section("supervisor");
+  if (!(motor.rated_torque_nm <= kMaxRatedTorqueNm))  // 0x6076 of the drives, UNSIGNED32 mN m
+    return config::ConfigError{"rated_torque_nm", kRatedTorqueWireRule}.in_section("motor");
   if (!(std::floor(static_cast<double>(timing.period_us()) * supervisor.feedback_deadline_periods) >= 1.0))
     return config::rule_violation(SupervisorConfig::params(), "feedback_deadline_periods").in_section("supervisor");
   return {};
+}
+
+std::uint64_t target_deadline_ms(const RobotConfig& robot) {
+  const std::uint64_t us = (std::uint64_t{robot.supervisor.max_missing_cycles} + 2u) * robot.timing.period_us();
+  return (us + 999u) / 1000u;
 }
 
 canopen::RobotBusLayout bus_layout(const RobotConfig& robot) {
@@ -47,6 +61,9 @@ canopen::RobotBusLayout bus_layout(const RobotConfig& robot) {
   l.actuation_delay_periods = static_cast<std::uint8_t>(robot.timing.actuation_delay_periods);
   l.heartbeat_producer_ms = robot.can.heartbeat_producer_ms;
   l.heartbeat_timeout_ms = robot.supervisor.heartbeat_timeout_ms;
+  l.master_node = robot.can.master_node_id;
+  l.master_heartbeat_ms = robot.can.master_heartbeat_ms;
+  l.master_heartbeat_timeout_ms = robot.supervisor.master_heartbeat_timeout_ms;
   return l;
 }
 
@@ -56,10 +73,13 @@ ControlNodeConfig control_node_config(const RobotConfig& robot) {
   c.startup.boot_up_timeout_us = std::uint64_t{robot.supervisor.boot_up_timeout_ms} * 1000u;
   c.startup.sdo_timeout_us = std::uint64_t{robot.supervisor.sdo_timeout_ms} * 1000u;
   c.startup.enable_timeout_us = std::uint64_t{robot.supervisor.enable_timeout_ms} * 1000u;
-  const model::MotorEnvelope<double>& m = robot.motor;
-  c.startup.max_torque_permille =
-      m.enabled ? static_cast<std::uint16_t>(std::llround(1000.0 * m.peak_torque_nm / m.rated_torque_nm))
-                : std::uint16_t{32767};
+  c.startup.sdo_retries = static_cast<std::uint8_t>(robot.supervisor.sdo_retries);
+  c.startup.peak_torque_nm = robot.motor.enabled ? robot.motor.peak_torque_nm : 0.0;
+  c.startup.period_us = robot.timing.period_us();
+  c.startup.abort_connection_option = static_cast<std::int16_t>(robot.supervisor.abort_connection_option);
+  const std::uint64_t deadline_ms = target_deadline_ms(robot);
+  c.startup.target_deadline_ms = static_cast<std::uint16_t>(deadline_ms > 0xFFFFu ? 0xFFFFu : deadline_ms);
+  c.stop_timeout_us = std::uint64_t{robot.supervisor.stop_timeout_ms} * 1000u;
   c.period_us = robot.timing.period_us();
   c.cycles = static_cast<std::uint64_t>(std::llround(robot.duration_s / (static_cast<double>(c.period_us) * 1e-6)));
   c.feedback_deadline_us = static_cast<std::uint32_t>(

@@ -9,8 +9,9 @@
 //   controllers        which controller runs and the gains of all three (control/controllers_config.hpp)
 //   trajectory         the reference (trajectory/trajectory_config.hpp)
 //   timing             control rate, actuation delay
-//   can                interface, bit rate, node IDs, heartbeat producer time
-//   supervisor         limits of the supervision: missing feedback, deadlines, heartbeat and start-up timeouts
+//   can                interface, bit rate, node IDs, heartbeat producer times (the nodes', the master's)
+//   supervisor         limits of the supervision: missing feedback, deadlines, heartbeat and start-up timeouts,
+//                      SDO retries, the drives' loss-of-master protection (0x1016, 0x6007), the stop's bound
 //   output             the control log's row spacing
 // A block is added by a struct with params() and check() and one section entry in kRobotParams.
 #pragma once
@@ -36,6 +37,10 @@ inline constexpr std::size_t kInterfaceNameCapacity = 16;  ///< IFNAMSIZ of Linu
 /// The bus layout's defaults: the one statement of the default node IDs.
 inline constexpr canopen::RobotBusLayout kDefaultBusLayout{};
 
+/// The largest rated torque a drive can report: 0x6076 is UNSIGNED32 in mN m.
+inline constexpr double kMaxRatedTorqueNm = 4294967.295;
+inline constexpr const char* kRatedTorqueWireRule = "at most 4294967.295 (0x6076 is UNSIGNED32 mN m)";
+
 struct RobotTiming {
   double rate_hz = 500.0;           ///< control rate 1/T [Hz]; T a whole number of microseconds
   int actuation_delay_periods = 0;  ///< 0 or 1 (docs/timing.md)
@@ -55,6 +60,8 @@ struct CanConfig {
       kDefaultBusLayout.drive_node[3]};                                      ///< wheels 1..4 (eq. 3 numbering)
   std::uint8_t localization_node_id = kDefaultBusLayout.localization_node;  ///< the localization node
   std::uint16_t heartbeat_producer_ms = kDefaultBusLayout.heartbeat_producer_ms;  ///< 0x1017 of every node
+  std::uint8_t master_node_id = kDefaultBusLayout.master_node;                 ///< the firmware's own node ID
+  std::uint16_t master_heartbeat_ms = kDefaultBusLayout.master_heartbeat_ms;   ///< the firmware's heartbeat period
 
   static constexpr const config::ParamTable& params();
   /// The table's ranges; node IDs pairwise different; a CiA 301 bit rate.
@@ -67,7 +74,12 @@ struct SupervisorConfig {
   std::uint16_t heartbeat_timeout_ms = kDefaultBusLayout.heartbeat_timeout_ms;  ///< the master's consumer timeout
   std::uint32_t boot_up_timeout_ms = 2000;  ///< start-up: every node's boot-up after the NMT reset
   std::uint32_t sdo_timeout_ms = 100;       ///< start-up: each SDO answer
+  std::uint32_t sdo_retries = 2;            ///< start-up: an SDO request that timed out is sent again
   std::uint32_t enable_timeout_ms = 1000;   ///< start-up: the CiA 402 enable sequence of the drives
+  /// The drives' consumer time of the master's heartbeat (0x1016 sub 1 of every drive)
+  std::uint16_t master_heartbeat_timeout_ms = kDefaultBusLayout.master_heartbeat_timeout_ms;
+  int abort_connection_option = canopen::abort_connection::kQuickStop;  ///< 0x6007 of every drive
+  std::uint32_t stop_timeout_ms = 500;      ///< the stop: wait this long at most for the drives to report it
 
   static constexpr const config::ParamTable& params();
   config::ConfigError check() const { return config::check_params(*this); }
@@ -95,7 +107,9 @@ struct RobotConfig {
 
   static constexpr const config::ParamTable& params();
   /// Every block's check, then the rules between blocks: a polynomial's heading horizon covers the run, the
-  /// heartbeat timeout exceeds the producer time, the feedback deadline is at least 1 us.
+  /// heartbeat timeouts exceed their producer times, the feedback deadline is at least 1 us, and every value
+  /// the start-up writes fits its object's type on the wire (the target RPDO deadline, 0x6076 of the
+  /// emulated drives).
   config::ConfigError check() const;
 
   control::ControllerModel<double> controller_model() const { return {vehicle, estimates}; }
@@ -105,9 +119,16 @@ struct RobotConfig {
 
 /// The bus: node IDs, heartbeat times, actuation delay; COB-IDs and PDO schedule are the layout's defaults.
 canopen::RobotBusLayout bus_layout(const RobotConfig& robot);
-/// The control node: T, K = duration / T cycles, 0x6072 = peak / rated torque (per mille) when the motor limits
-/// are enabled, else 32767 (the INTEGER16 range of 0x6071: no limit but the wire's), the supervision limits.
+/// The control node: T, K = duration / T cycles, the intended peak torque (0x6072 = peak / rated per mille, with
+/// the rated torque each drive reports in 0x6076) when the motor limits are enabled, else none (0x6072 = 32767,
+/// the INTEGER16 range of 0x6071: no limit but the wire's), the supervision limits, the drives' loss-of-master
+/// objects and the target RPDO's deadline (target_deadline_ms()).
 ControlNodeConfig control_node_config(const RobotConfig& robot);
+/// The deadline of the drives' target RPDO (its event timer): (max_missing_cycles + 2) T rounded up to whole
+/// ms: longer than the master's own tolerance of missing feedback (it sends no targets for a cycle without
+/// feedback, and stops after max_missing_cycles of them), so that the drives stop on their own only when the
+/// master does not.
+std::uint64_t target_deadline_ms(const RobotConfig& robot);
 /// CSV rows every n-th cycle: log_period / T, at least 1.
 std::uint64_t log_every_cycles(const RobotConfig& robot);
 
@@ -135,6 +156,11 @@ inline constexpr config::Param kCanParams[] = {
                                                       "node ID of the localization node"),
     config::integer<&CanConfig::heartbeat_producer_ms>("heartbeat_producer_ms", "ms", "[1, 65535]",
                                                        "heartbeat period of every node (0x1017)"),
+    config::integer<&CanConfig::master_node_id>("master_node_id", "", "[1, 127]",
+                                                "the firmware's node ID: its heartbeat is 0x700 + this, the drives watch it")
+        .with_rule("different from drive_node_ids and localization_node_id"),
+    config::integer<&CanConfig::master_heartbeat_ms>("master_heartbeat_ms", "ms", "[1, 65535]",
+                                                     "heartbeat period of the firmware (its 0x1017)"),
 };
 inline constexpr config::ParamTable kCanTable{kCanParams};
 constexpr const config::ParamTable& CanConfig::params() { return kCanTable; }
@@ -142,7 +168,9 @@ constexpr const config::ParamTable& CanConfig::params() { return kCanTable; }
 inline constexpr config::Param kSupervisorParams[] = {
     config::integer<&SupervisorConfig::max_missing_cycles>(
         "max_missing_cycles", "", "[1, 1000000]",
-        "control cycles in a row without complete feedback before the run fails (skid-fw --max-missing)"),
+        "control cycles in a row without complete feedback before the run fails (skid-fw --max-missing)")
+        .with_rule("such that (max_missing_cycles + 2) / timing.rate_hz is at most 65535 ms (the drives' target "
+                   "deadline, UNSIGNED16)"),
     config::number<&SupervisorConfig::feedback_deadline_periods>(
         "feedback_deadline_periods", "T", "(0, 1]", "feedback completing later than this after its SYNC is late")
         .with_rule("such that the deadline is at least 1 us"),
@@ -154,8 +182,20 @@ inline constexpr config::Param kSupervisorParams[] = {
                                                            "start-up: every node's boot-up after the NMT reset"),
     config::integer<&SupervisorConfig::sdo_timeout_ms>("sdo_timeout_ms", "ms", "[1, 60000]",
                                                        "start-up: each SDO answer"),
+    config::integer<&SupervisorConfig::sdo_retries>("sdo_retries", "", "[0, 10]",
+                                                    "start-up: times an SDO request that timed out is sent again"),
     config::integer<&SupervisorConfig::enable_timeout_ms>("enable_timeout_ms", "ms", "[1, 600000]",
                                                           "start-up: the CiA 402 enable sequence of the drives"),
+    config::integer<&SupervisorConfig::master_heartbeat_timeout_ms>(
+        "master_heartbeat_timeout_ms", "ms", "[1, 65535]",
+        "a drive that hears no heartbeat of the firmware for longer stops on its own (its 0x1016)")
+        .with_rule("> can.master_heartbeat_ms"),
+    config::integer<&SupervisorConfig::abort_connection_option>(
+        "abort_connection_option", "", "[1, 3]",
+        "what a drive does when it loses the firmware (its 0x6007): 1 fault, 2 disable voltage, 3 quick stop"),
+    config::integer<&SupervisorConfig::stop_timeout_ms>(
+        "stop_timeout_ms", "ms", "[1, 60000]",
+        "a stop waits at most this long for the drives to report it before the NMT stop"),
 };
 inline constexpr config::ParamTable kSupervisorTable{kSupervisorParams};
 constexpr const config::ParamTable& SupervisorConfig::params() { return kSupervisorTable; }

@@ -22,11 +22,19 @@ config::ConfigError RobotBusLayout::check() const {
   if (position_schedule == PositionSchedule::kStaggered && sync_counter_overflow % 4 != 0)
     return {"sync_counter_overflow", "a multiple of 4 (staggered position frames)"};
   if (target_cob_id == 0 || target_cob_id > 0x7FF) return {"target_cob_id", "0x001..0x7FF"};
-  for (int i = 0; i < kWheelCount; ++i)
+  for (int i = 0; i < kWheelCount; ++i) {
     if (target_cob_id == controlword_cob_id(i)) return {"target_cob_id", "different from 0x200 + drive node"};
+    if (target_cob_id == own_target_cob_id(i)) return {"target_cob_id", "different from 0x300 + drive node"};
+  }
   if (actuation_delay_periods > 1) return {"actuation_delay_periods", "0 or 1"};
   if (heartbeat_producer_ms == 0) return {"heartbeat_producer_ms", "1..65535"};
   if (heartbeat_timeout_ms <= heartbeat_producer_ms) return {"heartbeat_timeout_ms", "> heartbeat_producer_ms"};
+  if (!is_valid_node_id(master_node)) return {"master_node", "1..127"};
+  if (master_node == localization_node || wheel_of_node(master_node) >= 0)
+    return {"master_node", "different from the drive and localization nodes"};
+  if (master_heartbeat_ms == 0) return {"master_heartbeat_ms", "1..65535"};
+  if (master_heartbeat_timeout_ms <= master_heartbeat_ms)
+    return {"master_heartbeat_timeout_ms", "> master_heartbeat_ms"};
   return {};
 }
 
@@ -58,6 +66,8 @@ PdoMapping target_rpdo_master_mapping() {
   for (int i = 0; i < kWheelCount; ++i) m.add({od::kTargetTorque, 0, 16});
   return m;
 }
+
+PdoMapping own_target_rpdo_mapping() { return make({{od::kTargetTorque, 0, 16}}); }
 
 PdoMapping drive_tpdo1_mapping() {
   return make({{od::kStatusword, 0, 16}, {od::kTorqueActual, 0, 16}, {od::kVelocityActual, 0, 32}});
@@ -185,6 +195,23 @@ bool decode_torque_targets_raw(const RobotBusLayout& layout, const hal::CanFrame
   return true;
 }
 
+hal::CanFrame encode_own_target(const RobotBusLayout& layout, int wheel, std::int16_t permille) {
+  const std::uint64_t v[1] = {u(permille)};
+  return encode(own_target_rpdo_mapping(), layout.own_target_cob_id(wheel), v);
+}
+
+bool decode_own_target(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, std::int16_t& permille) {
+  if (frame.is_extended() || frame.is_remote()) return false;
+  const std::uint32_t id = frame.identifier();
+  if (function_of(id) != function_code::kRpdo2) return false;
+  const int w = layout.wheel_of_node(node_of(id));
+  std::uint64_t v[kMaxPdoEntries];
+  if (w < 0 || !decode_pdo(own_target_rpdo_mapping(), frame, v)) return false;
+  wheel = w;
+  permille = static_cast<std::int16_t>(sign_extend(v[0], 16));
+  return true;
+}
+
 hal::CanFrame encode_controlword_rpdo(const RobotBusLayout& layout, int wheel, std::uint16_t cw) {
   const std::uint64_t v[1] = {cw};
   return encode(controlword_rpdo_mapping(), layout.controlword_cob_id(wheel), v);
@@ -284,19 +311,24 @@ namespace {
 constexpr int kNodeCount = kWheelCount + 1;
 }
 
-BusLoadReport bus_load(const RobotBusLayout& layout, double rate_hz, double bitrate_bps) {
+BusLoadReport bus_load(const RobotBusLayout& layout, double rate_hz, double bitrate_bps, std::uint8_t own_target_mask) {
   BusLoadReport r;
   const double positions = static_cast<double>(kWheelCount) / static_cast<double>(layout.position_transmission_type());
   const double sync_bytes = layout.sync_counter_overflow != 0 ? 1.0 : 0.0;
-  r.frames_per_cycle = 1.0 + 1.0 + kWheelCount + positions + 2.0;
+  int own = 0;
+  for (int w = 0; w < kWheelCount; ++w) own += (own_target_mask >> w) & 1;
+  const double shared = own < kWheelCount ? 1.0 : 0.0;  // the shared frame goes out while a drive takes it
+  r.frames_per_cycle = 1.0 + shared + own + kWheelCount + positions + 2.0;
   r.bits_per_cycle = static_cast<double>(worst_case_frame_bits(static_cast<std::uint32_t>(sync_bytes))) +
-                     static_cast<double>(worst_case_frame_bits(8)) +
+                     shared * static_cast<double>(worst_case_frame_bits(8)) +
+                     own * static_cast<double>(worst_case_frame_bits(own_target_rpdo_mapping().dlc())) +
                      kWheelCount * static_cast<double>(worst_case_frame_bits(drive_tpdo1_mapping().dlc())) +
                      positions * static_cast<double>(worst_case_frame_bits(drive_tpdo2_mapping().dlc())) +
                      static_cast<double>(worst_case_frame_bits(localization_tpdo1_mapping().dlc())) +
                      static_cast<double>(worst_case_frame_bits(localization_tpdo2_mapping().dlc()));
   r.heartbeat_bits_per_s =
-      kNodeCount * static_cast<double>(worst_case_frame_bits(1)) * 1000.0 / static_cast<double>(layout.heartbeat_producer_ms);
+      kNodeCount * static_cast<double>(worst_case_frame_bits(1)) * 1000.0 / static_cast<double>(layout.heartbeat_producer_ms) +
+      static_cast<double>(worst_case_frame_bits(1)) * 1000.0 / static_cast<double>(layout.master_heartbeat_ms);
   r.rate_hz = rate_hz;
   r.bitrate_bps = bitrate_bps;
   r.cyclic_load = bus_load_fraction(r.bits_per_cycle, rate_hz, 0.0, bitrate_bps);
@@ -304,8 +336,8 @@ BusLoadReport bus_load(const RobotBusLayout& layout, double rate_hz, double bitr
   return r;
 }
 
-double max_rate_hz(const RobotBusLayout& layout, double bitrate_bps, double max_fraction) {
-  const BusLoadReport r = bus_load(layout, 1.0, bitrate_bps);
+double max_rate_hz(const RobotBusLayout& layout, double bitrate_bps, double max_fraction, std::uint8_t own_target_mask) {
+  const BusLoadReport r = bus_load(layout, 1.0, bitrate_bps, own_target_mask);
   return max_cycle_rate_hz(r.bits_per_cycle, r.heartbeat_bits_per_s, bitrate_bps, max_fraction);
 }
 

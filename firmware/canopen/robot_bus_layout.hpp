@@ -29,13 +29,20 @@ namespace skid::canopen {
 inline constexpr int kWheelCount = 4;
 
 namespace od {
+inline constexpr std::uint16_t kCommunicationCyclePeriod = 0x1006;  ///< UNSIGNED32 us (the SYNC period)
+inline constexpr std::uint16_t kSynchronousWindowLength = 0x1007;   ///< UNSIGNED32 us
+inline constexpr std::uint16_t kConsumerHeartbeatTime = 0x1016;     ///< sub 1..: UNSIGNED32 node << 16 | ms
 inline constexpr std::uint16_t kHeartbeatProducer = 0x1017;  ///< UNSIGNED16 ms
+inline constexpr std::uint16_t kSyncCounterOverflow = 0x1019;       ///< UNSIGNED8: 0 or 2..240
+inline constexpr std::uint8_t kPdoEventTimerSub = 5;                ///< 0x1400+n / 0x1800+n sub 5, UNSIGNED16 ms
+inline constexpr std::uint16_t kAbortConnectionOption = 0x6007;     ///< INTEGER16 (CiA 402)
 inline constexpr std::uint16_t kRpdoComm = 0x1400;           ///< + n - 1
 inline constexpr std::uint16_t kRpdoMap = 0x1600;
 inline constexpr std::uint16_t kTpdoComm = 0x1800;
 inline constexpr std::uint16_t kTpdoMap = 0x1A00;
 inline constexpr std::uint16_t kControlword = 0x6040;      ///< UNSIGNED16
 inline constexpr std::uint16_t kStatusword = 0x6041;       ///< UNSIGNED16
+inline constexpr std::uint16_t kQuickStopOption = 0x605A;  ///< INTEGER16 (CiA 402)
 inline constexpr std::uint16_t kModesOfOperation = 0x6060; ///< INTEGER8
 inline constexpr std::uint16_t kModesOfOperationDisplay = 0x6061;
 inline constexpr std::uint16_t kPositionActual = 0x6064;   ///< INTEGER32
@@ -48,6 +55,21 @@ inline constexpr std::uint16_t kLocalizationPose = 0x2000; ///< sub 1 X, sub 2 Y
 inline constexpr std::uint16_t kLocalizationTwist = 0x2001;///< sub 1 theta, 2 vx, 3 vy, 4 omega: INTEGER16
 inline constexpr std::int8_t kModeCyclicSynchronousTorque = 10;
 }  // namespace od
+
+/// 0x6007, the drive's reaction when it loses the master (heartbeat consumer, RPDO deadline, bus-off):
+/// CiA 402 option codes (negative values are manufacturer-specific).
+namespace abort_connection {
+inline constexpr std::int16_t kNoAction = 0;
+inline constexpr std::int16_t kFaultSignal = 1;     ///< transition 13 to fault
+inline constexpr std::int16_t kDisableVoltage = 2;  ///< the disable voltage command
+inline constexpr std::int16_t kQuickStop = 3;       ///< the quick stop command
+}  // namespace abort_connection
+
+/// The value of a consumer heartbeat time entry (0x1016 sub n): the producer's node ID in bits 16..23, the
+/// time in ms in bits 0..15 (CiA 301). Node 0 or time 0: the entry is not used.
+constexpr std::uint32_t consumer_heartbeat_entry(std::uint8_t node, std::uint16_t time_ms) {
+  return (static_cast<std::uint32_t>(node) << 16) | time_ms;
+}
 
 /// How often each drive sends its position frame (TPDO2).
 enum class PositionSchedule : std::uint8_t {
@@ -65,6 +87,11 @@ struct RobotBusLayout {
   PositionSchedule position_schedule = PositionSchedule::kStaggered;
   std::uint16_t heartbeat_producer_ms = 100;  ///< 0x1017 of every node
   std::uint16_t heartbeat_timeout_ms = 250;   ///< the master's consumer timeout per node
+  std::uint8_t master_node = 127;             ///< the master's node ID: its heartbeat is 0x700 + master_node
+  std::uint16_t master_heartbeat_ms = 50;     ///< the master's producer heartbeat time (0x1017 of the master)
+  /// The drives' consumer heartbeat time of the master (0x1016 sub 1 of each drive): a drive that hears no
+  /// heartbeat of the master for longer applies its abort connection option 0x6007.
+  std::uint16_t master_heartbeat_timeout_ms = 150;
 
   config::ConfigError check() const;
 
@@ -81,6 +108,9 @@ struct RobotBusLayout {
   std::uint32_t drive_tpdo2_cob_id(int wheel) const { return default_tpdo_cob_id(2, drive_node[wheel]); }
   std::uint32_t localization_tpdo1_cob_id() const { return default_tpdo_cob_id(1, localization_node); }
   std::uint32_t localization_tpdo2_cob_id() const { return default_tpdo_cob_id(2, localization_node); }
+  /// The fallback target RPDO of a drive that cannot take the shared frame (no dummy mapping): its RPDO2 in the
+  /// pre-defined connection set, 0x300 + node, carrying its own 0x6071 alone.
+  std::uint32_t own_target_cob_id(int wheel) const { return default_rpdo_cob_id(2, drive_node[wheel]); }
   /// Wheel index 0..3 of a drive node ID, -1 if none.
   int wheel_of_node(std::uint8_t node) const;
 };
@@ -98,6 +128,8 @@ PdoMapping controlword_rpdo_mapping();
 PdoMapping target_rpdo_mapping(int wheel);
 /// The master's view of the same frame: 0x6071 in every slot.
 PdoMapping target_rpdo_master_mapping();
+/// The fallback target RPDO of one drive: 0x6071 (INTEGER16) alone.
+PdoMapping own_target_rpdo_mapping();
 PdoMapping drive_tpdo1_mapping();  ///< 0x6041 (16), 0x6077 (16), 0x606C (32)
 PdoMapping drive_tpdo2_mapping();  ///< 0x6064 (32)
 PdoMapping localization_tpdo1_mapping();  ///< 0x2000:1 (32), 0x2000:2 (32)
@@ -151,6 +183,10 @@ hal::CanFrame encode_torque_targets_raw(const RobotBusLayout& layout, const std:
 bool decode_torque_targets_raw(const RobotBusLayout& layout, const hal::CanFrame& frame,
                                std::int16_t permille[kWheelCount]);
 
+/// Master: the fallback target frame of drive `wheel` (COB-ID 0x300 + node, DLC 2: its 0x6071 in per mille).
+hal::CanFrame encode_own_target(const RobotBusLayout& layout, int wheel, std::int16_t permille);
+bool decode_own_target(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, std::int16_t& permille);
+
 /// Master: the RPDO1 frame (COB-ID 0x200 + node, DLC 2) that carries controlword cw to drive `wheel`
 /// (the value of a CiA 402 command: canopen::controlword_of, 402/cia402.hpp).
 hal::CanFrame encode_controlword_rpdo(const RobotBusLayout& layout, int wheel, std::uint16_t cw);
@@ -194,11 +230,15 @@ struct BusLoadReport {
   double total_load = 0.0;            ///< with the heartbeats
 };
 
-/// Per cycle: SYNC (1 byte), the targets (8), four drive TPDO1 (8), the position frames (4 bytes
-/// each; 4 / transmission type per cycle), localization TPDO1 and TPDO2 (8 each); heartbeats
-/// (1 byte) of the 5 nodes every heartbeat_producer_ms on top.
-BusLoadReport bus_load(const RobotBusLayout& layout, double rate_hz, double bitrate_bps);
+/// Per cycle: SYNC (1 byte), the shared targets (8; unless every drive has its own target RPDO), one own
+/// target frame (2) per drive in own_target_mask (bit w: wheel w, the fallback layout chosen at start-up),
+/// four drive TPDO1 (8), the position frames (4 bytes each; 4 / transmission type per cycle), localization
+/// TPDO1 and TPDO2 (8 each); heartbeats (1 byte) of the 5 nodes every heartbeat_producer_ms and of the
+/// master every master_heartbeat_ms on top.
+BusLoadReport bus_load(const RobotBusLayout& layout, double rate_hz, double bitrate_bps,
+                       std::uint8_t own_target_mask = 0);
 /// Highest rate with total_load (heartbeats included) <= max_fraction.
-double max_rate_hz(const RobotBusLayout& layout, double bitrate_bps, double max_fraction);
+double max_rate_hz(const RobotBusLayout& layout, double bitrate_bps, double max_fraction,
+                   std::uint8_t own_target_mask = 0);
 
 }  // namespace skid::canopen

@@ -233,7 +233,8 @@ bool SocketCanBus::wait_receive(std::uint64_t timeout_us) {
     ts.tv_nsec = static_cast<long>(left_ns % 1000000000);
     pollfd pfd{fd_, POLLIN, 0};
     const int rc = ::ppoll(&pfd, 1, &ts, nullptr);
-    if (rc < 0 && errno != EINTR) {
+    if (rc < 0 && errno == EINTR) return false;  // a signal: the caller looks at what it set before waiting on
+    if (rc < 0) {
       ++stats_.rx_errors;
       return false;
     }

@@ -60,7 +60,8 @@ class SocketCanBus final : public CanBus {
   /// dlc > 8 and other errors: kError, tx_rejected.
   CanSendResult send(const CanFrame& frame, std::uint64_t tx_deadline_us) override;
   bool receive(CanFrame& frame, std::uint64_t& timestamp_us) override;
-  /// ppoll() on the socket; error frames that arrive meanwhile are consumed and the wait goes on.
+  /// ppoll() on the socket; error frames that arrive meanwhile are consumed and the wait goes on. A signal
+  /// that interrupts the wait (EINTR) ends it early with false, so that a loop sees what its handler set.
   bool wait_receive(std::uint64_t timeout_us) override;
   CanBusState state() const override { return state_; }
   const CanStatistics& statistics() const override { return stats_; }

@@ -3,17 +3,29 @@
 //
 //   skid-plant SCENARIO_FILE [--iface NAME (default: the scenario's can.interface)] [--controller iol|dfl|backstepping] [--out DIR]
 //              [--exit-on-stop] [--idle-timeout-s S] [--ready-file PATH] [--node-ids 1,2,3,4,16] [--realtime]
+//              [--master-silence-s S]
 //
 // Writes <DIR>/<scenario>_<controller>_firmware.plant.csv (the controller only names the file) and
 // prints the run summary. The emulator is driven by the frames alone (its time is the SYNC count x T),
-// so it runs unchanged against a lock-step or a real-time skid-fw; with --realtime only its heartbeats run
-// on CLOCK_MONOTONIC (a real-time skid-fw may skip SYNC periods, which would slow SYNC-count heartbeats down
-// below the firmware's 250 ms timeout).
+// so it runs unchanged against a lock-step or a real-time skid-fw; with --realtime the nodes' own time
+// (heartbeats, the drives' heartbeat consumer of the master, the target deadline, the SYNC window) runs on
+// CLOCK_MONOTONIC instead (a real-time skid-fw may skip SYNC periods, which would slow SYNC-count
+// heartbeats down below the firmware's 250 ms timeout), checked every 10 ms.
+//
+// A firmware that dies in lock-step leaves the bus silent and SYNC-count time standing still: after
+// --master-silence-s S of wall time without a frame (default: the drives' consumer time of the master,
+// 0x1016, as the firmware configured it), the nodes' time runs on by the silence's length, so the drives'
+// heartbeat consumer (and target deadline) expire as on the robot. A lock-step run on a host that stalls for
+// longer than S would stop the drives the same way: tests on loaded hosts pass a larger S.
+//
+// Whenever a drive stops applying torque, a line says when and why (the drive's reason: the master's
+// heartbeat lost, the target deadline, a controlword, NMT), with the node time and CLOCK_MONOTONIC.
 #include <sys/stat.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -35,17 +47,46 @@ using namespace skid;
 constexpr const char* kUsage =
     "usage: skid-plant SCENARIO_FILE [--iface NAME] [--controller iol|dfl|backstepping] [--out DIR]\n"
     "                  [--exit-on-stop] [--idle-timeout-s S] [--ready-file PATH] [--node-ids D1,D2,D3,D4,LOC]\n"
-    "                  [--realtime]   (heartbeats on CLOCK_MONOTONIC, for skid-fw --mode realtime)\n";
+    "                  [--realtime]   (the nodes' time on CLOCK_MONOTONIC, for skid-fw --mode realtime)\n"
+    "                  [--master-silence-s S]   (lock-step: silence after which the nodes' time runs on)\n";
 
 int usage_error(const std::string& msg) {
   std::fprintf(stderr, "skid-plant: %s\n%s", msg.c_str(), kUsage);
   return 2;
 }
 
+double monotonic_s() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Prints the torque-off events the drives recorded since the last call.
+void print_torque_events(emu::RobotEmulator& robot, std::size_t printed[canopen::kWheelCount]) {
+  for (int w = 0; w < canopen::kWheelCount; ++w) {
+    const auto& events = robot.drive(w).torque_events();
+    for (; printed[w] < events.size(); ++printed[w]) {
+      const emu::TorqueOffEvent& e = events[printed[w]];
+      std::printf("skid-plant: drive of wheel %d (node %u): torque off at node time %.6f s (mono %.6f s): %s",
+                  w + 1, static_cast<unsigned>(robot.drive(w).node()), static_cast<double>(e.time_us) * 1e-6,
+                  monotonic_s(), emu::to_string(e.reason));
+      if (e.reason == emu::TorqueOffReason::kMasterHeartbeatLost || e.reason == emu::TorqueOffReason::kTargetDeadline)
+        std::printf(", 0x6007 = %d, deadline %.6f s", static_cast<int>(e.abort_option),
+                    static_cast<double>(e.deadline_us) * 1e-6);
+      if (e.master_heartbeat_seen)
+        std::printf(", %.1f ms after the master's last heartbeat (consumer time %u ms)",
+                    static_cast<double>(e.time_us - e.last_master_heartbeat_us) * 1e-3,
+                    static_cast<unsigned>(robot.drive(w).consumer_time_ms()));
+      std::printf("; now %s\n", canopen::to_string(e.state));
+    }
+  }
+  std::fflush(stdout);
+}
+
 int run(int argc, char** argv) {
   std::string file, iface, controller, out, ready_file, node_ids;
   bool exit_on_stop = false, wall_heartbeats = false;
-  double idle_s = 0;
+  double idle_s = 0, silence_s = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* name) -> std::string {
@@ -59,6 +100,7 @@ int run(int argc, char** argv) {
     else if (a == "--realtime") wall_heartbeats = true;
     else if (a == "--idle-timeout-s") idle_s = std::stod(value("--idle-timeout-s"));
     else if (a == "--ready-file") ready_file = value("--ready-file");
+    else if (a == "--master-silence-s") silence_s = std::stod(value("--master-silence-s"));
     else if (a == "--node-ids") node_ids = value("--node-ids");
     else if (a == "-h" || a == "--help") {
       std::printf("%s", kUsage);
@@ -114,18 +156,30 @@ int run(int argc, char** argv) {
   }
   hal::SocketCanBus& bus = *opened.bus;
   app::BusFrameSink sink(bus);
-  if (wall_heartbeats) robot.set_heartbeat_clock(&clock);
+  if (wall_heartbeats) robot.set_node_clock(&clock);
+  if (!(silence_s >= 0)) return usage_error("--master-silence-s must be >= 0");
   std::printf("skid-plant: %s listening on %s\n", sc.robot.name, iface.c_str());
   std::fflush(stdout);
   if (!ready_file.empty()) std::ofstream(ready_file) << "ready\n";
 
   std::uint64_t frames = 0, last_rx_us = clock.now_us();
+  std::size_t printed[canopen::kWheelCount] = {0, 0, 0, 0};
   int rc = 0;
   while (!(exit_on_stop && robot.stopped_after_run())) {
-    const std::uint64_t wait_us = wall_heartbeats ? 10000u : idle_s > 0 ? static_cast<std::uint64_t>(idle_s * 1e6) : 1000000u;
+    // Lock-step: the silence after which the nodes' time runs on (0: the drives' consumer time of the master).
+    const std::uint64_t silence_us =
+        silence_s > 0 ? static_cast<std::uint64_t>(silence_s * 1e6) : robot.master_consumer_time_us();
+    std::uint64_t wait_us = idle_s > 0 ? static_cast<std::uint64_t>(idle_s * 1e6) : 1000000u;
+    if (wall_heartbeats || (silence_us > 0 && robot.started())) wait_us = 10000u;
     robot.poll(sink);
+    print_torque_events(robot, printed);
     if (!bus.wait_receive(wait_us)) {
-      if (idle_s > 0 && static_cast<double>(clock.now_us() - last_rx_us) >= idle_s * 1e6) {
+      const std::uint64_t silent_us = clock.now_us() - last_rx_us;
+      if (!wall_heartbeats && silence_us > 0 && silent_us >= silence_us) {
+        robot.on_silence(silent_us, sink);
+        print_torque_events(robot, printed);
+      }
+      if (idle_s > 0 && static_cast<double>(silent_us) >= idle_s * 1e6) {
         std::fprintf(stderr, "skid-plant: no frame on %s for %.1f s, giving up\n", iface.c_str(), idle_s);
         rc = 4;
         break;
@@ -139,6 +193,7 @@ int run(int argc, char** argv) {
       ++frames;
       robot.on_frame(f, sink);
     }
+    print_torque_events(robot, printed);
   }
   if (!out.empty() && !csv.close()) {
     std::fprintf(stderr, "skid-plant: %s: write error\n", csv_path.c_str());

@@ -12,7 +12,7 @@ namespace scale = canopen::scale;
 LocalizationEmulator::LocalizationEmulator(std::uint8_t node) : CanopenSlave(node) { reset_dictionary(); }
 
 void LocalizationEmulator::build_dictionary(std::vector<canopen::OdEntry>& e) {
-  e.push_back({od::kHeartbeatProducer, 0, 2, OdAccess::kReadWrite, false, 0});
+  add_communication_entries(e);
   for (std::uint8_t s = 1; s <= 2; ++s) e.push_back({od::kLocalizationPose, s, 4, OdAccess::kReadOnly, true, 0});
   for (std::uint8_t s = 1; s <= 4; ++s) e.push_back({od::kLocalizationTwist, s, 2, OdAccess::kReadOnly, true, 0});
   add_pdo_entries(e, true, 1, canopen::default_tpdo_cob_id(1, node()));

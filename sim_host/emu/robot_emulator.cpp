@@ -25,25 +25,50 @@ RobotEmulator::RobotEmulator(const sim::Scenario& sc, const canopen::RobotBusLay
   // The scenario was checked when it was read, its trajectory built once: a failure here is a caller's bug.
   if (const config::ConfigError e = traj_.init(sc.robot.trajectory); !e.ok())
     throw std::invalid_argument(std::string("RobotEmulator: the scenario's trajectory is invalid: ") + e.field);
-  for (int w = 0; w < canopen::kWheelCount; ++w)
-    drive_[w] = std::make_unique<DriveEmulator>(layout.drive_node[w], sc.robot.motor.rated_torque_nm);
+  for (int w = 0; w < canopen::kWheelCount; ++w) {
+    DriveEmulatorOptions o;
+    o.dummy_mapping = sc.drives.dummy_mapping[static_cast<std::size_t>(w)] != 0;
+    drive_[w] = std::make_unique<DriveEmulator>(layout.drive_node[w], sc.robot.motor.rated_torque_nm, o);
+  }
   loc_ = std::make_unique<LocalizationEmulator>(layout.localization_node);
   loc_->set_state(robot_.state());
 }
 
+std::uint64_t RobotEmulator::master_consumer_time_us() const {
+  return std::uint64_t{drive_[0]->consumer_time_ms()} * 1000u;
+}
+
+void RobotEmulator::advance_nodes(std::uint64_t now_us, canopen::FrameSink& sink, bool heartbeats) {
+  if (now_us > node_us_) node_us_ = now_us;
+  for (auto& d : drive_) d->set_time(node_us_);
+  loc_->set_time(node_us_);
+  for (auto& d : drive_) {
+    d->process_timers(node_us_, sink);
+    d->cycle(node_us_);
+  }
+  loc_->process_timers(node_us_, sink);
+  if (!heartbeats) return;
+  for (auto& d : drive_) d->heartbeat(node_us_, sink);
+  loc_->heartbeat(node_us_, sink);
+}
+
 void RobotEmulator::poll(canopen::FrameSink& sink) {
-  if (heartbeat_clock_ == nullptr) return;
-  const std::uint64_t now_us = heartbeat_clock_->now_us();
-  for (auto& d : drive_) d->heartbeat(now_us, sink);
-  loc_->heartbeat(now_us, sink);
+  if (node_clock_ == nullptr) return;
+  advance_nodes(node_clock_->now_us(), sink, true);
+}
+
+void RobotEmulator::on_silence(std::uint64_t silent_us, canopen::FrameSink& sink) {
+  if (node_clock_ != nullptr) return;
+  advance_nodes(silence_base_us_ + silent_us, sink, true);
 }
 
 void RobotEmulator::on_frame(const hal::CanFrame& frame, canopen::FrameSink& sink) {
-  if (heartbeat_clock_ != nullptr) {
-    const std::uint64_t now_us = heartbeat_clock_->now_us();
-    for (auto& d : drive_) d->set_time(now_us);
-    loc_->set_time(now_us);
+  if (node_clock_ != nullptr) {
+    if (const std::uint64_t now_us = node_clock_->now_us(); now_us > node_us_) node_us_ = now_us;
+    for (auto& d : drive_) d->set_time(node_us_);
+    loc_->set_time(node_us_);
   }
+  silence_base_us_ = node_us_;
   canopen::SyncMessage sm;
   if (canopen::decode_sync(frame, layout_.sync_cob_id, sm)) {
     on_sync(sm, sink);
@@ -83,7 +108,14 @@ void RobotEmulator::sample() {
 
 void RobotEmulator::on_sync(const canopen::SyncMessage& sync, canopen::FrameSink& sink) {
   ++syncs_;
-  const std::uint64_t now_us = syncs_ * static_cast<std::uint64_t>(std::llround(period_s_ * 1e6));
+  // The nodes' time: the SYNC count (lock-step), or the node clock; their supervision runs first.
+  advance_nodes(node_clock_ != nullptr ? node_clock_->now_us()
+                                       : syncs_ * static_cast<std::uint64_t>(std::llround(period_s_ * 1e6)),
+                sink, false);
+  silence_base_us_ = node_us_;
+  bool accepted[canopen::kWheelCount];
+  for (int w = 0; w < canopen::kWheelCount; ++w) accepted[w] = drive_[w]->accept_sync(sync, sink);
+  const bool loc_accepted = loc_->accept_sync(sync, sink);
   bool fault = false;
   if (!started_) {
     bool all = true;
@@ -113,20 +145,25 @@ void RobotEmulator::on_sync(const canopen::SyncMessage& sync, canopen::FrameSink
   if (fault)
     for (auto& d : drive_) d->raise_fault(kEmcyPlantDiverged, sink);
 
-  for (auto& d : drive_) d->latch_on_sync();
+  for (int w = 0; w < canopen::kWheelCount; ++w)
+    if (accepted[w]) drive_[w]->latch_on_sync();
   const std::array<double, 4> speed = robot_.wheel_speeds_radps();
   for (int w = 0; w < canopen::kWheelCount; ++w)
     drive_[w]->set_actual(robot_.applied_torques().nm[w], speed[static_cast<std::size_t>(w)], position_rad_[w]);
   loc_->set_state(robot_.state());
 
-  if (heartbeat_clock_ == nullptr) {
-    for (auto& d : drive_) d->heartbeat(now_us, sink);
-    loc_->heartbeat(now_us, sink);
+  if (node_clock_ == nullptr) {
+    for (auto& d : drive_) d->heartbeat(node_us_, sink);
+    loc_->heartbeat(node_us_, sink);
   }
-  for (auto& d : drive_) d->tpdo_on_sync(canopen::kDrivePositionTpdo, sync, sink);
-  for (auto& d : drive_) d->tpdo_on_sync(canopen::kDriveFeedbackTpdo, sync, sink);
-  loc_->tpdo_on_sync(canopen::kLocalizationPoseTpdo, sync, sink);
-  loc_->tpdo_on_sync(canopen::kLocalizationTwistTpdo, sync, sink);
+  for (int w = 0; w < canopen::kWheelCount; ++w)
+    if (accepted[w]) drive_[w]->tpdo_on_sync(canopen::kDrivePositionTpdo, sync, sink);
+  for (int w = 0; w < canopen::kWheelCount; ++w)
+    if (accepted[w]) drive_[w]->tpdo_on_sync(canopen::kDriveFeedbackTpdo, sync, sink);
+  if (loc_accepted) {
+    loc_->tpdo_on_sync(canopen::kLocalizationPoseTpdo, sync, sink);
+    loc_->tpdo_on_sync(canopen::kLocalizationTwistTpdo, sync, sink);
+  }
 }
 
 EmulatorResult RobotEmulator::result() const {

@@ -8,8 +8,14 @@
 //     SYNC k-1), then synchronous targets are latched, then the nodes report the values at t_k:
 //     heartbeats when due, the drives' TPDO2 (position) and TPDO1 (statusword, torque applied over the
 //     last substep, velocity), the localization TPDO1/TPDO2 last (the firmware's cycle completes on them);
-//   - emulator time is the SYNC count times T; nothing else advances it (optionally the heartbeats run on
-//     a real clock instead, set_heartbeat_clock(), for real-time runs).
+//   - the nodes' time is the SYNC count times T (lock-step: nothing else advances it, so runs are
+//     repeatable); in a real-time run it is a wall clock instead (set_node_clock(): heartbeats, the drives'
+//     heartbeat consumer of the master, the target RPDO deadline, the SYNC window run on it, poll() checks
+//     them). When the bus falls silent in a lock-step run (the firmware died), on_silence() lets the nodes'
+//     time run on from where it stood by the silence's length, so that the drives see the master's heartbeat
+//     missing as they would on the robot (docs/hil.md);
+//   - each drive, each SYNC: its length against 0x1019 (a SYNC of the wrong length is ignored by the node,
+//     EMCY 0x8240), its supervision timers, a quick stop in progress completes.
 // The truth is sampled every log_period (PlantObserver -> <stem>.plant.csv) and the RMS of the true
 // pose error (8) accumulated at substep resolution over the scenario's window; divergence stops the
 // integration and faults every drive (EMCY 0xFF00), which stops the firmware.
@@ -66,15 +72,26 @@ struct EmulatorResult {
 
 class RobotEmulator {
  public:
-  /// period_us: T; the scenario gives the plant, the motors, the duration and the log period.
+  /// period_us: T; the scenario gives the plant, the motors, the duration, the log period and the emulated
+  /// drives' options (drives.dummy_mapping).
   RobotEmulator(const sim::Scenario& sc, const canopen::RobotBusLayout& layout, std::uint32_t period_us);
 
   void set_observer(PlantObserver* observer) { observer_ = observer; }
-  /// Heartbeats on this clock instead of the SYNC count (skid-plant against a real-time skid-fw, where
-  /// SYNC periods may be skipped); then call poll() regularly. Null: SYNC-count time (lock-step).
-  void set_heartbeat_clock(const hal::Clock* clock) { heartbeat_clock_ = clock; }
-  /// Sends the heartbeats due on the heartbeat clock (no-op without one).
+  /// The nodes' time runs on this clock instead of the SYNC count (skid-plant against a real-time skid-fw,
+  /// where SYNC periods may be skipped): heartbeats, the drives' supervision timers; then call poll()
+  /// regularly. Null: SYNC-count time (lock-step).
+  void set_node_clock(const hal::Clock* clock) { node_clock_ = clock; }
+  /// With a node clock: heartbeats, supervision timers and quick stops at its time (no-op without one).
   void poll(canopen::FrameSink& sink);
+  /// Lock-step: no frame for silent_us (wall time) since the last one. The nodes' time runs on from the time
+  /// of the last frame by silent_us: heartbeats, supervision timers (the master's heartbeat, the target
+  /// deadline), quick stops. No-op with a node clock.
+  void on_silence(std::uint64_t silent_us, canopen::FrameSink& sink);
+  /// The nodes' time now.
+  std::uint64_t node_time_us() const { return node_us_; }
+  /// The drives' heartbeat consumer time of the master (0x1016 sub 1 of drive 1, as the firmware wrote it)
+  /// [us]; 0 when not configured.
+  std::uint64_t master_consumer_time_us() const;
 
   /// Every frame on the bus (the emulator's own frames are not fed back).
   void on_frame(const hal::CanFrame& frame, canopen::FrameSink& sink);
@@ -104,7 +121,10 @@ class RobotEmulator {
   std::unique_ptr<DriveEmulator> drive_[canopen::kWheelCount];
   std::unique_ptr<LocalizationEmulator> loc_;
   PlantObserver* observer_ = nullptr;
-  const hal::Clock* heartbeat_clock_ = nullptr;
+  const hal::Clock* node_clock_ = nullptr;
+  void advance_nodes(std::uint64_t now_us, canopen::FrameSink& sink, bool heartbeats);
+  std::uint64_t node_us_ = 0;          ///< the nodes' time, monotonic
+  std::uint64_t silence_base_us_ = 0;  ///< the nodes' time at the last frame
 
   double period_s_;
   int substeps_;

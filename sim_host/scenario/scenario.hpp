@@ -64,6 +64,24 @@ inline constexpr config::Param kMetricsParams[] = {
 inline constexpr config::ParamTable kMetricsTable{kMetricsParams};
 constexpr const config::ParamTable& Metrics::params() { return kMetricsTable; }
 
+/// The emulated CiA 402 drives (sim_host/emu), as far as they differ between drive models.
+struct EmulatedDrives {
+  /// 1: the drive of wheel i accepts dummy entries in its PDO mappings; 0: it refuses them (SDO abort
+  /// 0x06040041), as drives without dummy mapping do, and the firmware gives it its own target RPDO.
+  std::array<int, 4> dummy_mapping{1, 1, 1, 1};
+
+  static constexpr const config::ParamTable& params();
+  config::ConfigError check() const { return config::check_params(*this); }
+};
+
+inline constexpr config::Param kEmulatedDrivesParams[] = {
+    config::list<&EmulatedDrives::dummy_mapping>(
+        "dummy_mapping", "", "[0, 1]",
+        "per wheel 1..4: 1 the emulated drive accepts dummy PDO mapping entries, 0 it refuses them", 4, 4),
+};
+inline constexpr config::ParamTable kEmulatedDrivesTable{kEmulatedDrivesParams};
+constexpr const config::ParamTable& EmulatedDrives::params() { return kEmulatedDrivesTable; }
+
 /// Bounds beyond which a run is declared diverged.
 struct DivergenceBounds {
   double max_speed_mps = 100.0;           ///< |vx|, |vy|
@@ -106,6 +124,7 @@ struct Scenario {
   model::StateVector<double> initial_state = model::StateVector<double>::Zero();
   Metrics metrics;
   DivergenceBounds divergence;
+  EmulatedDrives drives;
 
   static constexpr const config::ParamTable& params();
   /// The robot's check, the plant's ranges, and the rules between them: the control period and the log period
@@ -127,6 +146,7 @@ inline constexpr config::Param kScenarioParams[] = {
         .as_required(),
     config::section<&Scenario::metrics>("metrics", "what the summary reports"),
     config::section<&Scenario::divergence>("divergence", "when a run is declared diverged"),
+    config::section<&Scenario::drives>("drives", "the emulated drives' behaviour (firmware mode, skid-plant)"),
 };
 inline constexpr config::ParamTable kScenarioTable{kScenarioParams};
 constexpr const config::ParamTable& Scenario::params() { return kScenarioTable; }

@@ -15,6 +15,7 @@
 #include "emu/robot_emulator.hpp"
 #include "hal/lockstep/lockstep_clock.hpp"
 #include "app/robot_config.hpp"
+#include "fault/fault_text.hpp"
 
 namespace skid::sim {
 namespace {
@@ -49,6 +50,19 @@ class RunBookkeeping {
     r_.peak_abs_F1_n = std::max(r_.peak_abs_F1_n, std::fabs(out.u[0]));
     r_.peak_abs_F2_nm = std::max(r_.peak_abs_F2_nm, std::fabs(out.u[1]));
     ++r_.status_counts[static_cast<int>(out.status)];
+  }
+
+  /// Paper mode: a controller output that is not finite (or that the controller flags so) ends the run, as
+  /// the firmware's supervisor does in firmware mode; false (and the failure recorded) then.
+  bool output_finite(double t, const control::ControlOutput<double>& out) {
+    if (out.status != control::ControlStatus::kNonFinite && std::isfinite(out.u[0]) && std::isfinite(out.u[1]))
+      return true;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "controller output not finite at t = %.4f s (status %s)", t,
+                  control::to_string(out.status));
+    r_.failure = buf;
+    r_.t_end_s = t;
+    return false;
   }
 
   void finish(bool completed) {
@@ -116,7 +130,7 @@ RunResult run_paper(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
       s.friction = plant.friction_at(x);
       obs->on_sample(s);
     }
-    if (!book.track(t, x, pt)) {
+    if (!book.track(t, x, pt) || !book.output_finite(t, out1)) {
       book.finish(false);
       return result;
     }
@@ -137,6 +151,10 @@ RunResult run_paper(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
     const Ctrl::State xc4 = xc + h * dc3;
     const auto out4 = ctrl.evaluate(ref_of.sample(t + h), x4, xc4, &dc4);
     const State k4 = plant.derivative(x4, out4.u);
+    if (!book.output_finite(t, out2) || !book.output_finite(t, out3) || !book.output_finite(t, out4)) {
+      book.finish(false);
+      return result;
+    }
     x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     if (nc > 0) {
       xc += (h / 6.0) * (dc1 + 2.0 * dc2 + 2.0 * dc3 + dc4);
@@ -223,7 +241,7 @@ RunResult run_firmware(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
   if (er.diverged) {
     result.failure = er.failure;
   } else if (outcome == app::LockstepOutcome::kNodeFailed) {
-    result.failure = std::string("firmware failed: ") + node.reason();
+    result.failure = std::string("firmware failed: ") + fault_text::failure_reason(node);
   } else if (outcome == app::LockstepOutcome::kPeerSilent) {
     result.failure = "firmware: no response from the emulated robot (lock-step deadlock)";
   } else if (!result.completed) {

@@ -14,6 +14,12 @@ if(SKID_BUILD_HOST)
   target_include_directories(skid_csv_log PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(skid_csv_log PUBLIC skid_core PRIVATE skid_warnings)
 
+  # The text of the supervisor's fault records (the core has the numbers only).
+  add_library(skid_fault_text STATIC fault/fault_text.cpp)
+  target_include_directories(skid_fault_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(skid_fault_text PUBLIC skid_core PRIVATE skid_warnings)
+
   add_executable(skid-fw skid_fw_main.cpp)
-  target_link_libraries(skid-fw PRIVATE skid_config_file skid_csv_log skid_hal_linux skid_hal_lockstep skid_warnings)
+  target_link_libraries(skid-fw PRIVATE skid_config_file skid_csv_log skid_fault_text skid_hal_linux skid_hal_lockstep
+                        skid_warnings)
 endif()

@@ -11,8 +11,20 @@
 //
 // Start-up (this file) may allocate: the robot file is read, the controllers built, the CSV file opened. The
 // loop itself is app::run_lockstep (lock-step) or app::run_realtime.
+//
+// SIGINT and SIGTERM stop the robot: the handler only sets a flag (async-signal-safe), the loop sees it at its
+// next iteration (a signal also ends a wait on the socket early) and the node makes a controlled stop: the
+// final record at the next complete feedback, zero targets and quick stop, the drives' confirmation, NMT
+// stop; the CSV is complete and flushed, its last row the stop; exit code 5. A second signal while stopping
+// changes nothing (the stop is bounded by supervisor.stop_timeout_ms). SIGKILL cannot be handled: then the
+// drives stop on their own (their heartbeat consumer of the master, 0x1016 and 0x6007, and the target RPDO's
+// deadline, both configured at start-up).
+//
+// Exit codes: 0 finished, 2 usage or a bad robot file, 3 the node failed (its first fault printed), 4 the peer
+// was silent (lock-step), 5 stopped on SIGINT / SIGTERM (controlled stop completed).
 #include <sys/stat.h>
 
+#include <csignal>
 #include <chrono>
 #include <cerrno>
 #include <cmath>
@@ -21,14 +33,17 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "app/control_node.hpp"
 #include "app/controller_set.hpp"
 #include "app/lockstep_loop.hpp"
 #include "app/realtime_loop.hpp"
 #include "app/robot_config.hpp"
+#include "app/stop_source.hpp"
 #include "canopen/robot_bus_layout.hpp"
 #include "config_file/param_text.hpp"
+#include "fault/fault_text.hpp"
 #include "config_file/robot_file.hpp"
 #include "csv/control_log.hpp"
 #include "csv/csv_file.hpp"
@@ -45,6 +60,64 @@ constexpr const char* kUsage =
     "usage: skid-fw ROBOT_FILE [--iface NAME] [--controller iol|dfl|backstepping] [--mode lockstep|realtime]\n"
     "               [--out DIR] [--rt-priority N] [--cpu N] [--node-ids D1,D2,D3,D4,LOC] [--watchdog-s S]\n"
     "               [--max-missing N] [--heartbeat-timeout-ms MS]\n";
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+class SignalStop final : public app::StopSource {
+ public:
+  bool stop_requested() const override { return g_stop_signal != 0; }
+};
+
+/// SIGINT / SIGTERM set the flag; no SA_RESTART, so that a blocking wait returns early.
+bool install_stop_handlers() {
+  struct sigaction sa{};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;
+  return ::sigaction(SIGINT, &sa, nullptr) == 0 && ::sigaction(SIGTERM, &sa, nullptr) == 0;
+}
+
+/// Prints the supervisor's log as it happens: every transition, every stopping fault, and the first report of
+/// each warning (later ones are counted and summed up at the end). The real-time loop calls it only on these
+/// rare events.
+class SupervisorLog final : public app::SupervisorObserver {
+ public:
+  SupervisorLog(const app::ControlNode* node, const canopen::RobotBusLayout& layout, double rate_hz, double bitrate_bps)
+      : node_(node), layout_(layout), rate_hz_(rate_hz), bitrate_bps_(bitrate_bps) {}
+  void on_supervisor_event(const app::SupervisorEvent& e) override {
+    if (e.kind == app::SupervisorEvent::Kind::kTransition) {
+      std::printf("skid-fw: supervisor %s -> %s", fault_text::to_string(e.from), fault_text::to_string(e.to));
+      if (e.to == app::SupervisorState::kStopping) std::printf(" (%s)", fault_text::to_string(e.cause));
+      std::printf("\n");
+      if (e.to == app::SupervisorState::kReady) print_target_layout();
+    } else if (e.kind == app::SupervisorEvent::Kind::kFault) {
+      const int code = static_cast<int>(e.fault.code);
+      if (e.fault.reaction == app::Reaction::kWarn && seen_[code]) return;
+      seen_[code] = true;
+      std::printf("skid-fw: %s: %s\n", e.fault.reaction == app::Reaction::kWarn ? "warning" : "fault",
+                  fault_text::describe_with_reaction(e.fault).c_str());
+    }
+    std::fflush(stdout);
+  }
+
+ private:
+  void print_target_layout() const {
+    const std::uint8_t own = node_->startup().own_target_mask();
+    if (own == 0) return;
+    std::printf("skid-fw: drives without dummy mapping take their own target RPDO:");
+    for (int w = 0; w < canopen::kWheelCount; ++w)
+      if ((own >> w) & 1u) std::printf(" wheel %d 0x%03X", w + 1, static_cast<unsigned>(layout_.own_target_cob_id(w)));
+    const canopen::BusLoadReport load = canopen::bus_load(layout_, rate_hz_, bitrate_bps_, own);
+    std::printf("; bus load %.1f %% of %.0f kbit/s at %.0f Hz (%.1f %% with the heartbeats)\n", 100.0 * load.cyclic_load,
+                load.bitrate_bps * 1e-3, load.rate_hz, 100.0 * load.total_load);
+  }
+  const app::ControlNode* node_;
+  canopen::RobotBusLayout layout_;
+  double rate_hz_, bitrate_bps_;
+  bool seen_[app::kFaultCodeCount] = {};
+};
 
 int usage_error(const std::string& msg) {
   std::fprintf(stderr, "skid-fw: %s\n%s", msg.c_str(), kUsage);
@@ -187,7 +260,11 @@ int run(int argc, char** argv) {
   hal::SocketCanOptions opt;
   opt.timestamps = realtime ? hal::SocketCanOptions::Timestamps::kKernel : hal::SocketCanOptions::Timestamps::kClock;
   opt.receive_buffer_bytes = 1 << 20;
-  auto opened = hal::SocketCanBus::open(iface, {}, clock, opt);
+  // Kernel receive filters: only the frames the node consumes reach the socket (a flood on any other identifier
+  // costs the firmware nothing).
+  hal::CanFilter filters[app::kReceiveFilterCount];
+  const std::size_t n_filters = app::receive_filters(layout, filters, app::kReceiveFilterCount);
+  auto opened = hal::SocketCanBus::open(iface, std::vector<hal::CanFilter>(filters, filters + n_filters), clock, opt);
   if (!opened) {
     std::fprintf(stderr, "skid-fw: %s\n", opened.error.c_str());
     return 1;
@@ -196,6 +273,13 @@ int run(int argc, char** argv) {
   app::BusFrameSink sink(bus);
   app::ControlNode node(config, robot.vehicle, traj, *ctrl, sink);
   if (!out.empty()) node.set_observer(&logger);
+  SupervisorLog supervisor_log(&node, layout, robot.timing.rate_hz, static_cast<double>(robot.can.bitrate_bps));
+  node.set_supervisor_observer(&supervisor_log);
+  if (!install_stop_handlers()) {
+    std::fprintf(stderr, "skid-fw: cannot install the SIGINT / SIGTERM handlers: %s\n", std::strerror(errno));
+    return 1;
+  }
+  const SignalStop signal_stop;
 
   std::printf("skid-fw: %s, %s, %s on %s, %.0f Hz, %llu cycles\n", robot.name, control::to_string(kind),
               mode.c_str(), iface.c_str(), 1e6 / config.period_us, static_cast<unsigned long long>(config.cycles));
@@ -207,11 +291,13 @@ int run(int argc, char** argv) {
   loop_config.deadline_slack_us = config.period_us / 10;
   app::RealtimeStats rt;
   if (!realtime) {
-    outcome = app::run_lockstep(node, bus, lockstep, static_cast<std::uint64_t>(watchdog_s * 1e6));
+    outcome = app::run_lockstep(node, bus, lockstep, static_cast<std::uint64_t>(watchdog_s * 1e6), nullptr, &signal_stop);
   } else {
-    outcome = app::run_realtime(node, bus, clock, loop_config, &rt) == app::RealtimeOutcome::kFinished
-                  ? app::LockstepOutcome::kFinished
-                  : app::LockstepOutcome::kNodeFailed;
+    switch (app::run_realtime(node, bus, clock, loop_config, &rt, &signal_stop)) {
+      case app::RealtimeOutcome::kFinished: outcome = app::LockstepOutcome::kFinished; break;
+      case app::RealtimeOutcome::kStopped: outcome = app::LockstepOutcome::kStopped; break;
+      case app::RealtimeOutcome::kNodeFailed: outcome = app::LockstepOutcome::kNodeFailed; break;
+    }
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (!out.empty() && !csv.close()) {
@@ -223,10 +309,30 @@ int run(int argc, char** argv) {
   std::printf("skid-fw: %s after %llu cycles (%llu SYNC); peak |F1| %.1f N  |F2| %.1f N m\n",
               app::to_string(node.phase()), static_cast<unsigned long long>(c.cycles),
               static_cast<unsigned long long>(c.syncs_sent), logger.peak_abs_F1_n(), logger.peak_abs_F2_nm());
-  std::printf("skid-fw: late feedback %llu, missing feedback %llu, EMCY %llu, heartbeat timeouts %llu, torque clamps %llu\n",
+  std::printf("skid-fw: late feedback %llu, missing feedback %llu, EMCY %llu (%llu short), heartbeat timeouts %llu, "
+              "torque clamps %llu, SYNC periods skipped %llu, master heartbeats %llu\n",
               static_cast<unsigned long long>(c.late_feedback), static_cast<unsigned long long>(c.missing_feedback),
-              static_cast<unsigned long long>(c.emcy), static_cast<unsigned long long>(c.heartbeat_timeouts),
-              static_cast<unsigned long long>(c.torque_clamps));
+              static_cast<unsigned long long>(c.emcy), static_cast<unsigned long long>(c.short_emcy),
+              static_cast<unsigned long long>(c.heartbeat_timeouts), static_cast<unsigned long long>(c.torque_clamps),
+              static_cast<unsigned long long>(c.sync_skipped), static_cast<unsigned long long>(c.master_heartbeats));
+  std::printf("skid-fw: start-up: %u SDO retries, %u late SDO answers dropped, %zu optional objects skipped\n",
+              node.startup().sdo_retries_used(), node.startup().sdo_late_responses(), node.startup().skipped_count());
+  {
+    const app::Supervisor& sv = node.supervisor();
+    std::string warnings;
+    for (int i = 1; i < app::kFaultCodeCount; ++i) {
+      const auto code = static_cast<app::FaultCode>(i);
+      if (sv.count(code) == 0 || app::reaction_of(code) != app::Reaction::kWarn) continue;
+      warnings += std::string(warnings.empty() ? "" : ", ") + fault_text::to_string(code) + " " + std::to_string(sv.count(code));
+    }
+    if (!warnings.empty()) std::printf("skid-fw: warnings: %s\n", warnings.c_str());
+    const app::StopSequence& st = node.stop_sequence();
+    if (st.done())
+      std::printf("skid-fw: stop: %s, drives confirmed %u of %u watched within %.1f ms\n",
+                  fault_text::to_string(st.kind()), static_cast<unsigned>(__builtin_popcount(st.confirmed() & st.watched())),
+                  static_cast<unsigned>(__builtin_popcount(st.watched())),
+                  static_cast<double>(st.ended_us() - st.began_us()) * 1e-3);
+  }
   std::printf("skid-fw: bus %s; frames refused %llu (%llu past their deadline), error-passive %llu, bus-off %llu\n",
               hal::to_string(bus.state()), static_cast<unsigned long long>(sink.refused()),
               static_cast<unsigned long long>(sink.timed_out()), static_cast<unsigned long long>(c.error_passive),
@@ -253,8 +359,11 @@ int run(int argc, char** argv) {
   switch (outcome) {
     case app::LockstepOutcome::kFinished: return 0;
     case app::LockstepOutcome::kNodeFailed:
-      std::fprintf(stderr, "skid-fw: failed: %s\n", node.reason());
+      std::fprintf(stderr, "skid-fw: failed: %s\n", fault_text::failure_reason(node).c_str());
       return 3;
+    case app::LockstepOutcome::kStopped:
+      std::fprintf(stderr, "skid-fw: stopped on signal %d: controlled stop completed\n", static_cast<int>(g_stop_signal));
+      return 5;
     case app::LockstepOutcome::kPeerSilent:
       std::fprintf(stderr,
                    "skid-fw: no frame from the bus for %.1f s while %s (is skid-plant running on %s?)\n", watchdog_s,

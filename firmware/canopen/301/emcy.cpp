@@ -24,6 +24,18 @@ bool decode_emcy(const hal::CanFrame& frame, EmcyMessage& out) {
   return true;
 }
 
+bool decode_emcy_any(const hal::CanFrame& frame, EmcyMessage& out) {
+  if (frame.is_extended() || frame.is_remote() || frame.dlc > 8) return false;
+  const std::uint32_t id = frame.identifier();
+  if (function_of(id) != function_code::kEmcy || !is_valid_node_id(node_of(id))) return false;
+  out = EmcyMessage{};
+  out.node = node_of(id);
+  if (frame.dlc >= 2) out.error_code = static_cast<std::uint16_t>(get_le(frame.data, 2));
+  if (frame.dlc >= 3) out.error_register = frame.data[2];
+  for (int i = 0; i < 5 && 3 + i < frame.dlc; ++i) out.manufacturer[i] = frame.data[3 + i];
+  return true;
+}
+
 bool EmcyConsumerBase::add_node(std::uint8_t node) {
   if (!is_valid_node_id(node)) return false;
   if (record(node) != nullptr) return true;
@@ -44,12 +56,14 @@ void EmcyConsumerBase::reset() {
 
 bool EmcyConsumerBase::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
   EmcyMessage msg;
-  if (!decode_emcy(frame, msg)) return false;
+  if (!decode_emcy_any(frame, msg)) return false;
   for (std::size_t i = 0; i < count_; ++i) {
     if (records_[i].last.node != msg.node) continue;
     records_[i].last = msg;
     records_[i].time_us = now_us;
+    records_[i].last_dlc = frame.dlc;
     ++records_[i].count;
+    if (frame.dlc < 8) ++records_[i].short_count;
     return true;
   }
   return false;

@@ -1,6 +1,8 @@
 // CiA 301 emergency object: COB-ID 0x080 + node, DLC 8: emergency error code (UNSIGNED16, byte 0-1),
 // error register 0x1001 (byte 2), manufacturer-specific error field (bytes 3-7). Error code 0x0000
-// is "error reset / no error". The consumer keeps the last message of each watched node.
+// is "error reset / no error". The consumer keeps the last message of each watched node; a frame on an
+// EMCY COB-ID shorter than 8 bytes is a malformed EMCY, not noise: the consumer takes the fields it carries
+// (the error code needs 2 bytes) and counts it as short.
 #pragma once
 
 #include <cstddef>
@@ -20,11 +22,16 @@ struct EmcyMessage {
 hal::CanFrame encode_emcy(const EmcyMessage& msg);
 /// False unless id 0x081..0x0FF, DLC 8.
 bool decode_emcy(const hal::CanFrame& frame, EmcyMessage& out);
+/// Any data frame on 0x081..0x0FF, DLC 0..8: the fields the frame carries, the others 0 (error code only with
+/// at least 2 bytes, the error register with 3). False for another identifier or a remote frame.
+bool decode_emcy_any(const hal::CanFrame& frame, EmcyMessage& out);
 
 struct EmcyRecord {
   EmcyMessage last;
   std::uint64_t time_us = 0;
-  std::uint32_t count = 0;  ///< messages received since reset
+  std::uint32_t count = 0;  ///< messages received since reset (short ones included)
+  std::uint32_t short_count = 0;  ///< of count: frames shorter than 8 bytes
+  std::uint8_t last_dlc = 8;      ///< length of the last message
 
   bool error_active() const { return count > 0 && last.error_code != 0; }
 };
@@ -34,7 +41,7 @@ class EmcyConsumerBase {
  public:
   bool add_node(std::uint8_t node);
   void reset();
-  /// True when the frame is an EMCY of a watched node (then stored).
+  /// True when the frame is an EMCY of a watched node, of any length (then stored; see EmcyRecord).
   bool on_frame(const hal::CanFrame& frame, std::uint64_t now_us);
   const EmcyRecord* record(std::uint8_t node) const;
 

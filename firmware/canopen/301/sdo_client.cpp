@@ -15,6 +15,10 @@ const char* to_string(SdoStatus s) {
   return "?";
 }
 
+bool is_missing_object_abort(SdoAbortCode code) {
+  return code == sdo_abort::kObjectDoesNotExist || code == sdo_abort::kSubIndexDoesNotExist;
+}
+
 bool SdoClient::start(const SdoRequest& r, std::uint64_t now_us, FrameSink& sink) {
   if (busy_ || !is_valid_node_id(r.node)) return false;
   if (r.direction == SdoDirection::kWrite && (r.size < 1 || r.size > 4)) return false;
@@ -39,6 +43,12 @@ void SdoClient::finish(SdoStatus status, SdoAbortCode code) {
 void SdoClient::abort(SdoAbortCode code, SdoStatus status, FrameSink& sink) {
   const SdoRequest& r = result_.request;
   sink.send(encode_sdo_abort(r.node, true, r.index, r.sub, code), hal::kNoTxDeadline);
+  if (status == SdoStatus::kTimeout) {
+    timed_out_valid_ = true;
+    timed_out_node_ = r.node;
+    timed_out_index_ = r.index;
+    timed_out_sub_ = r.sub;
+  }
   finish(status, code);
 }
 
@@ -47,6 +57,11 @@ bool SdoClient::on_frame(const hal::CanFrame& frame, FrameSink& sink) {
   const SdoRequest& r = result_.request;
   SdoFrame rsp;
   if (!decode_sdo_response(frame, r.node, rsp)) return false;
+  if (timed_out_valid_ && timed_out_node_ == r.node && timed_out_index_ == rsp.index && timed_out_sub_ == rsp.sub &&
+      (rsp.index != r.index || rsp.sub != r.sub)) {
+    ++late_responses_;  // the answer to a transfer that timed out, not to this one
+    return true;
+  }
   if (rsp.kind == SdoFrameKind::kAbort) {
     // An abort names the multiplexer of the transfer; one for another object is still the server
     // ending our transfer (there is only one per server channel).
@@ -86,6 +101,11 @@ void SdoClient::process(std::uint64_t now_us, FrameSink& sink) {
 }
 
 bool SdoScriptBase::add(const SdoRequest& r) {
+  if (r.direction == SdoDirection::kWrite && r.size >= 1 && r.size < 4 && (r.value >> (8u * r.size)) != 0) {
+    if (!out_of_range_) bad_ = r;
+    out_of_range_ = true;
+    return false;
+  }
   if (count_ >= capacity_) {
     overflow_ = true;
     return false;
@@ -109,6 +129,25 @@ bool SdoScriptBase::add_write(std::uint8_t node, std::uint16_t index, std::uint8
   return add(r);
 }
 
+bool SdoScriptBase::add_optional_write(std::uint8_t node, std::uint16_t index, std::uint8_t sub, std::uint32_t value,
+                                       std::uint8_t size) {
+  SdoRequest r;
+  r.node = node;
+  r.index = index;
+  r.sub = sub;
+  r.direction = SdoDirection::kWrite;
+  r.value = value;
+  r.size = size;
+  r.optional = true;
+  return add(r);
+}
+
+std::size_t SdoScriptBase::find(std::uint16_t index, std::uint8_t sub, std::size_t from) const {
+  for (std::size_t i = from; i < count_; ++i)
+    if (requests_[i].index == index && requests_[i].sub == sub) return i;
+  return count_;
+}
+
 bool SdoScriptBase::add_read(std::uint8_t node, std::uint16_t index, std::uint8_t sub, std::uint8_t size) {
   SdoRequest r;
   r.node = node;
@@ -119,25 +158,40 @@ bool SdoScriptBase::add_read(std::uint8_t node, std::uint16_t index, std::uint8_
   return add(r);
 }
 
-void SdoScriptRunner::start(SdoScriptBase& script, std::uint64_t now_us, FrameSink& sink) {
+void SdoScriptRunner::start(SdoScriptBase& script, std::uint64_t now_us, FrameSink& sink, std::size_t first) {
   script_ = &script;
-  index_ = 0;
-  if (script.overflowed()) {
+  index_ = first;
+  if (script.overflowed() || script.out_of_range()) {
     status_ = SdoScriptStatus::kFailed;
     return;
   }
   status_ = SdoScriptStatus::kRunning;
-  if (script.size() == 0) {
+  if (index_ >= script.size()) {
     status_ = SdoScriptStatus::kDone;
     return;
   }
-  if (!client_.start(script.request(0), now_us, sink)) status_ = SdoScriptStatus::kFailed;
+  attempts_ = 0;
+  if (!send_current(now_us, sink)) status_ = SdoScriptStatus::kFailed;
+}
+
+bool SdoScriptRunner::send_current(std::uint64_t now_us, FrameSink& sink) {
+  ++attempts_;
+  return client_.start(script_->request(index_), now_us, sink);
 }
 
 void SdoScriptRunner::advance(std::uint64_t now_us, FrameSink& sink) {
   if (!client_.done()) return;
-  script_->result(index_) = client_.result();
-  if (!client_.result().ok()) {
+  SdoResult& result = script_->result(index_);
+  result = client_.result();
+  result.attempts = attempts_;
+  if (result.status == SdoStatus::kTimeout && attempts_ <= retries_) {
+    ++retries_used_;
+    if (!send_current(now_us, sink)) status_ = SdoScriptStatus::kFailed;
+    return;
+  }
+  if (result.status == SdoStatus::kServerAbort && result.request.optional && is_missing_object_abort(result.abort_code))
+    result.skipped = true;
+  if (!result.ok() && !result.skipped) {
     status_ = SdoScriptStatus::kFailed;
     return;
   }
@@ -146,7 +200,8 @@ void SdoScriptRunner::advance(std::uint64_t now_us, FrameSink& sink) {
     status_ = SdoScriptStatus::kDone;
     return;
   }
-  if (!client_.start(script_->request(index_), now_us, sink)) status_ = SdoScriptStatus::kFailed;
+  attempts_ = 0;
+  if (!send_current(now_us, sink)) status_ = SdoScriptStatus::kFailed;
 }
 
 bool SdoScriptRunner::on_frame(const hal::CanFrame& frame, std::uint64_t now_us, FrameSink& sink) {

@@ -135,12 +135,14 @@ Cia402Transition Cia402Device::on_controlword(std::uint16_t cw) {
   Cia402Transition t = cia402_transition(state_, c);
   if (t.number == 16 && !config_.quick_stop_stays_active) return stay(state_);
   if (t.number == 15 && fault_present_) return stay(state_);
+  if (t.next != state_) quick_stop_done_ = false;
   state_ = t.next;
   return t;
 }
 
 void Cia402Device::raise_fault() {
   if (state_ == Cia402State::kFaultReactionActive || state_ == Cia402State::kFault) return;
+  quick_stop_done_ = false;
   state_ = Cia402State::kFaultReactionActive;
   fault_present_ = true;
 }
@@ -150,7 +152,12 @@ void Cia402Device::fault_reaction_complete() {
 }
 
 void Cia402Device::quick_stop_complete() {
-  if (state_ == Cia402State::kQuickStopActive && !config_.quick_stop_stays_active) state_ = Cia402State::kSwitchOnDisabled;
+  if (state_ != Cia402State::kQuickStopActive) return;
+  if (config_.quick_stop_stays_active) {
+    quick_stop_done_ = true;
+  } else {
+    state_ = Cia402State::kSwitchOnDisabled;
+  }
 }
 
 void Cia402Device::reset() {
@@ -158,6 +165,7 @@ void Cia402Device::reset() {
   last_cw_ = 0;
   fault_present_ = false;
   warning_ = false;
+  quick_stop_done_ = false;
 }
 
 std::uint16_t Cia402Device::statusword() const {
@@ -173,6 +181,8 @@ std::uint16_t Cia402Device::statusword() const {
       break;
   }
   if (warning_) sw = static_cast<std::uint16_t>(sw | statusword::kWarning);
+  if (quick_stop_done_ && state_ == Cia402State::kQuickStopActive)
+    sw = static_cast<std::uint16_t>(sw | statusword::kTargetReached);
   return static_cast<std::uint16_t>(sw | statusword::kRemote);
 }
 

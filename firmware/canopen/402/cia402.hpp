@@ -111,8 +111,11 @@ class Cia402Device {
   void fault_reaction_complete();
   /// Whether the fault condition is still present; a fault reset is refused while it is.
   void set_fault_present(bool present) { fault_present_ = present; }
-  /// Transition 12 (option codes 1..3): the quick stop has brought the motor to rest.
+  /// The quick stop has brought the motor to rest: transition 12 to switch on disabled (option codes 1..3),
+  /// or, staying in quick stop active (5..8), statusword bit 10 (target reached) set.
   void quick_stop_complete();
+  /// The quick stop option code's choice (0x605A 5..8: true), changeable at run time.
+  void set_quick_stop_stays_active(bool stays) { config_.quick_stop_stays_active = stays; }
   void set_warning(bool warning) { warning_ = warning; }
   /// Restores the power-on state (NMT reset node).
   void reset();
@@ -129,6 +132,7 @@ class Cia402Device {
   std::uint16_t last_cw_ = 0;
   bool fault_present_ = false;
   bool warning_ = false;
+  bool quick_stop_done_ = false;  ///< quick stop active and at rest (option codes 5..8)
 };
 
 enum class Cia402Goal : std::uint8_t { kOperationEnabled, kSwitchOnDisabled, kQuickStop };

@@ -92,7 +92,7 @@ TEST_GROUP(ControlNode) {
     cfg.period_us = 2000;
     cfg.cycles = 1000;
     cfg.feedback_deadline_us = 1000;
-    cfg.startup.max_torque_permille = 3333;
+    cfg.startup.peak_torque_nm = 99.99;  // 0x6072 = 3333 per mille of the 30 N m read from 0x6076
   }
   void teardown() override { delete node; }
   void make() {
@@ -124,6 +124,19 @@ TEST_GROUP(ControlNode) {
     node->on_frame(canopen::encode_localization_pose(cfg.startup.layout, s, nullptr), now);
     node->on_frame(canopen::encode_localization_twist(cfg.startup.layout, s, nullptr), now);
   }
+  void drives_report(std::uint16_t sw) {
+    for (int w = 0; w < 4; ++w)
+      node->on_frame(canopen::encode_drive_feedback(cfg.startup.layout, w, {sw, 0.0, 0.0}, 30.0, nullptr), now);
+  }
+  // Runs a stop to its end: the next periods' SYNCs, each answered by the drives with statusword sw.
+  void complete_stop(std::uint16_t sw = 0x0040) {
+    for (int i = 0; i < 1000 && node->active(); ++i) {
+      now = node->next_deadline_us();
+      node->on_time(now);
+      if (node->active()) drives_report(sw);
+    }
+  }
+  const app::FaultRecord& first_fault() const { return node->supervisor().first_fault(); }
   void sync_now() {
     CHECK_FALSE(node->awaiting());
     now = node->next_deadline_us();
@@ -159,9 +172,10 @@ TEST(ControlNode, StartupReachesRunningAtTheFirstSyncWithAllDrivesEnabled) {
   for (int n : {1, 2, 3, 4, 16}) node->on_frame(canopen::encode_boot_up(static_cast<std::uint8_t>(n)), now);
   CHECK_TRUE(node->awaiting());  // SDO reply
   serve_sdo();
-  // 34 transfers per drive; localization: 0x1017, TPDO1 (7: COB-ID, count 0, 2 entries, count, type,
-  // COB-ID), TPDO2 (9: 4 entries).
-  CHECK_EQUAL(4u * 34u + 17u, count_id(0x601) + count_id(0x602) + count_id(0x603) + count_id(0x604) + count_id(0x610));
+  // 40 transfers per drive: the read of 0x6076, 0x6060, 0x1017, 0x6072, 0x1016:1, 0x6007, 0x1006 = 0,
+  // 0x1019, 0x1006 = T, 0x1007, then 30 for the four PDOs; localization (21): 0x1017, the four SYNC
+  // objects, TPDO1 (7: COB-ID, count 0, 2 entries, count, type, COB-ID), TPDO2 (9: 4 entries).
+  CHECK_EQUAL(4u * 40u + 21u, count_id(0x601) + count_id(0x602) + count_id(0x603) + count_id(0x604) + count_id(0x610));
   // Enable phase: first SYNC one period after NMT start; drives in switch on disabled get shutdown.
   sync_now();
   CHECK_EQUAL(now, node->last_sync_us());
@@ -233,11 +247,16 @@ TEST(ControlNode, MissingFeedbackStopsTheDrivesAfterThreeCycles) {
   std::size_t before = sink.frames.size();
   now = node->next_deadline_us();
   node->on_time(now);
-  CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_CONTAINS("feedback missing", node->reason());
-  CHECK_EQUAL(0u, count_id(0x080, before));  // no further SYNC
+  // The stop begins: zero targets, quick stop to each drive; SYNC goes on so that the drives report.
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK(first_fault().code == app::FaultCode::kFeedbackMissing);
+  CHECK(first_fault().reaction == app::Reaction::kQuickStop);
+  CHECK_EQUAL(3u, first_fault().aux);  // cycles in a row
   CHECK(sink.frames.at(before) == frame(0x200, {0, 0, 0, 0, 0, 0, 0, 0}));
   for (std::uint32_t n = 1; n <= 4; ++n) CHECK(sink.frames.at(before + n) == frame(0x200 + n, {0x02, 0x00}));  // quick stop
+  CHECK_EQUAL(0u, count_id(0x000, before));  // no NMT stop before the drives report
+  drives_report(0x0040);  // switch on disabled: the quick stop has completed
+  CHECK(node->phase() == app::NodePhase::kFailed);
   CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
   CHECK_FALSE(node->active());
   CHECK_FALSE(node->awaiting());
@@ -256,9 +275,10 @@ TEST(ControlNode, HeartbeatTimeoutFails) {
   CHECK(node->phase() == app::NodePhase::kRunning);
   now = node->next_deadline_us();
   node->on_time(now);
-  CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_CONTAINS("heartbeat timeout (node 1)", node->reason());
-  CHECK_EQUAL(1u, node->counters().heartbeat_timeouts);
+  CHECK(node->phase() == app::NodePhase::kFailed);  // every node silent: no drive can report, NMT stop at once
+  CHECK(first_fault().code == app::FaultCode::kHeartbeatTimeout);
+  CHECK_EQUAL(1, first_fault().node);
+  CHECK_EQUAL(5u, node->counters().heartbeat_timeouts);  // all five nodes fell silent together
   CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
 }
 
@@ -268,16 +288,28 @@ TEST(ControlNode, EmcyWithAnErrorCodeFails) {
   m.node = 3;
   m.error_code = 0x2310;
   node->on_frame(canopen::encode_emcy(m), now);
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK(first_fault().code == app::FaultCode::kEmcy);
+  CHECK_EQUAL(3, first_fault().node);
+  CHECK_EQUAL(0x2310u, first_fault().detail);
+  CHECK_EQUAL(0u, first_fault().cycle);
+  complete_stop();
   CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_CONTAINS("EMCY (node 3) code 0x2310", node->reason());
+  CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
 }
 
 TEST(ControlNode, DriveLeavingOperationEnabledFails) {
   to_running();
   sync_now();
   node->on_frame(canopen::encode_drive_feedback(cfg.startup.layout, 1, {0x0008, 0, 0}, 30.0, nullptr), now);  // fault
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK(first_fault().code == app::FaultCode::kDriveLeftOperationEnabled);
+  CHECK_EQUAL(2, first_fault().node);
+  CHECK_EQUAL(0x0008u, first_fault().detail);
+  // The drive in fault applies no torque: only the other three are awaited.
+  CHECK_EQUAL(0x0Du, node->stop_sequence().watched());
+  complete_stop();
   CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_CONTAINS("drive left operation enabled (node 2)", node->reason());
 }
 
 TEST(ControlNode, EndOfRunLogsTheFinalStateDisablesAndStops) {
@@ -290,14 +322,21 @@ TEST(ControlNode, EndOfRunLogsTheFinalStateDisablesAndStops) {
   const std::size_t before = sink.frames.size();
   const int evals = ctrl.evaluations;
   feedback(kOpEnabled, {});
+  // A controlled stop: zero targets and quick stop, NMT stop once the drives report the stop complete.
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK(node->supervisor().stop_cause() == app::StopCause::kEndOfRun);
+  CHECK(node->supervisor().stop_reaction() == app::Reaction::kControlledStop);
+  CHECK_EQUAL(before + 5, sink.frames.size());
+  drives_report(0x0040);
   CHECK(node->phase() == app::NodePhase::kFinished);
+  CHECK(first_fault().code == app::FaultCode::kNone);
   CHECK_EQUAL(3u, rec.r.size());
   CHECK_TRUE(rec.r[2].final);
   CHECK_EQUAL(2u, rec.r[2].k);
   CHECK_EQUAL(evals + 1, ctrl.evaluations);
   CHECK_EQUAL(0.0, rec.r[2].torque_command.nm[0]);
   CHECK(sink.frames.at(before) == frame(0x200, {0, 0, 0, 0, 0, 0, 0, 0}));
-  for (std::uint32_t n = 1; n <= 4; ++n) CHECK(sink.frames.at(before + n) == frame(0x200 + n, {0x00, 0x00}));  // disable voltage
+  for (std::uint32_t n = 1; n <= 4; ++n) CHECK(sink.frames.at(before + n) == frame(0x200 + n, {0x02, 0x00}));  // quick stop
   CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
   CHECK_EQUAL(before + 6, sink.frames.size());
 }
@@ -311,7 +350,9 @@ TEST(ControlNode, BootUpMissingFailsWithTheNode) {
     node->on_time(now);
   }
   CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_CONTAINS("start-up failed (node 3): no boot-up", node->reason());
+  CHECK(first_fault().code == app::FaultCode::kBootUpTimeout);
+  CHECK_EQUAL(3, first_fault().node);
+  CHECK_FALSE(first_fault().running);
 }
 
 TEST(ControlNode, ConfigCheckNamesTheField) {
@@ -327,7 +368,9 @@ TEST(ControlNode, StartWithAnInvalidConfigurationFailsNamingTheFieldAndTheRange)
   make();
   node->start(now);
   CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_EQUAL("invalid configuration: max_missing_cycles must be >= 1", node->reason());
+  CHECK(first_fault().code == app::FaultCode::kConfigInvalid);
+  STRCMP_EQUAL("max_missing_cycles", node->config_error().field);
+  STRCMP_EQUAL(">= 1", node->config_error().allowed);
   // No start-up frame (NMT reset) went out; only the stop: zero targets, quick stop to each drive, NMT stop.
   CHECK_EQUAL(1u, count_id(0x000));  // the NMT stop only
   CHECK(sink.frames.at(0) == frame(0x200, {0, 0, 0, 0, 0, 0, 0, 0}));
@@ -348,7 +391,8 @@ TEST(ControlNode, TargetsAndSyncCarryTheNextSyncAsDeadlineStopFramesNone) {
   CHECK_EQUAL(hal::kNoTxDeadline, sink.deadlines.front());
   const std::size_t before = sink.frames.size();
   sync_now();
-  feedback(kOpEnabled, {});  // k = 1 = cycles: final record, zero targets, disable, NMT stop
+  feedback(kOpEnabled, {});  // k = 1 = cycles: final record, zero targets, quick stop
+  drives_report(0x0040);     // the drives report the stop: NMT stop
   CHECK(node->phase() == app::NodePhase::kFinished);
   CHECK_EQUAL(before + 1 + 6, sink.frames.size());  // SYNC, then the six stop frames
   for (std::size_t i = before + 1; i < sink.frames.size(); ++i) CHECK_EQUAL(hal::kNoTxDeadline, sink.deadlines[i]);
@@ -382,10 +426,13 @@ TEST(ControlNode, BusOffWhileRunningFailsAndTheRefusedStopFramesAreCounted) {
   const std::size_t before = sink.frames.size();
   sink.refuse = true;  // a bus-off controller takes no frame
   node->on_bus_state(hal::CanBusState::kBusOff, now);
-  CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_EQUAL("CAN bus-off at cycle 1", node->reason());
+  CHECK(node->phase() == app::NodePhase::kFailed);  // nothing can go out or come in: NMT stop at once
+  CHECK(first_fault().code == app::FaultCode::kBusOff);
+  CHECK(first_fault().reaction == app::Reaction::kDisableVoltage);
+  CHECK_TRUE(first_fault().running);
+  CHECK_EQUAL(1u, first_fault().cycle);
   CHECK_EQUAL(1u, node->counters().bus_off);
-  CHECK_EQUAL(6u, node->counters().tx_refused);  // zero targets, 4 quick stops, NMT stop
+  CHECK_EQUAL(6u, node->counters().tx_refused);  // zero targets, 4 disable voltage, NMT stop
   CHECK_EQUAL(before, sink.frames.size());
   CHECK(node->bus_state() == hal::CanBusState::kBusOff);
 }
@@ -397,5 +444,6 @@ TEST(ControlNode, BusOffBeforeStartFailsAtTheFirstReportAfterStart) {
   node->start(now);
   node->on_bus_state(hal::CanBusState::kBusOff, now);
   CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_EQUAL("CAN bus-off", node->reason());
+  CHECK(first_fault().code == app::FaultCode::kBusOff);
+  CHECK_FALSE(first_fault().running);
 }

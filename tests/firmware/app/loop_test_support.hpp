@@ -12,8 +12,10 @@
 //   - state(): scripted changes at given times.
 // ScriptedRobot (the peer): four drives (nodes 1..4) and the localization node (16) as the control
 // node expects them: boot-ups 100 us after NMT reset, every SDO request answered 50 us later (0x6076 =
-// 30 N m), and on each SYNC the six feedback frames (statusword 0x0037) at +first_us, +first_us +
-// step_us, ...; per test: one SYNC's feedback delayed, silence from a SYNC on, extra frames after a
+// 30 N m), and on each SYNC the six feedback frames at +first_us, +first_us + step_us, ...: the drives'
+// statusword is 0x0037 (operation enabled) until a controlword without the quick stop bit (quick stop
+// 0x0002, disable voltage 0x0000) reaches the drive, then 0x0040 (switch on disabled: the stop has
+// completed, CiA 402 quick stop option 2, reported at the next SYNC); per test: one SYNC's feedback delayed, silence from a SYNC on, extra frames after a
 // SYNC (one slow frame, or a flood).
 // Memory is reserved up front, so that a run allocates nothing (the allocation test uses them too).
 #pragma once
@@ -177,6 +179,7 @@ class ScriptedRobot : public BusPeer {
   } extra;
 
   std::vector<std::uint64_t> sync_us;  ///< when each SYNC was put on the bus
+  bool stopped[canopen::kWheelCount] = {false, false, false, false};  ///< the drive took a stop command
 
   ScriptedRobot() { sync_us.reserve(1u << 12); }
 
@@ -187,6 +190,8 @@ class ScriptedRobot : public BusPeer {
       bus.arrive(t + 100, canopen::encode_boot_up(layout.localization_node));
     } else if (id > canopen::function_code::kSdoClientToServer && id < canopen::function_code::kHeartbeat) {
       bus.arrive(t + 50, sdo_reply(f));
+    } else if (const int w = controlword_wheel(f); w >= 0) {
+      if ((f.data[0] & 0x04) == 0) stopped[w] = true;  // quick stop bit 2 clear: quick stop or disable voltage
     } else if (id == layout.sync_cob_id) {
       sync_us.push_back(t);
       const std::uint64_t n = sync_us.size();
@@ -198,7 +203,8 @@ class ScriptedRobot : public BusPeer {
       const double rated[canopen::kWheelCount] = {30, 30, 30, 30};
       for (int w = 0; w < canopen::kWheelCount; ++w)
         bus.arrive(t0 + static_cast<std::uint64_t>(w) * step_us,
-                   canopen::encode_drive_feedback(layout, w, {0x0037, 0.0, 0.0}, rated[w], nullptr));
+                   canopen::encode_drive_feedback(layout, w, {stopped[w] ? std::uint16_t{0x0040} : std::uint16_t{0x0037}, 0.0, 0.0},
+                                                  rated[w], nullptr));
       const canopen::LocalizationState s{};
       bus.arrive(t0 + 4 * step_us, canopen::encode_localization_pose(layout, s, nullptr));
       bus.arrive(t0 + 5 * step_us, canopen::encode_localization_twist(layout, s, nullptr));
@@ -208,6 +214,11 @@ class ScriptedRobot : public BusPeer {
   std::uint64_t sync_time(std::uint64_t n) const { return sync_us.at(n - 1); }  ///< SYNC n, 1-based
 
  private:
+  int controlword_wheel(const hal::CanFrame& f) const {
+    for (int w = 0; w < canopen::kWheelCount; ++w)
+      if (f.identifier() == canopen::function_code::kRpdo1 + layout.drive_node[w] && f.dlc == 2) return w;
+    return -1;
+  }
   static hal::CanFrame sdo_reply(const hal::CanFrame& req) {
     hal::CanFrame r = hal::CanFrame::standard(
         canopen::function_code::kSdoServerToClient + canopen::node_of(req.identifier()), 8);

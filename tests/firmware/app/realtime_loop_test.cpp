@@ -5,7 +5,9 @@
 // Common script: T = 2000 us, feedback deadline 1000 us; the robot answers SYNC n with its six feedback
 // frames at +100, +120, ..., +200 us, received at no cost unless a test says otherwise. The run starts
 // at SYNC 1 (all drives report operation enabled at once), so a run of K cycles sends SYNC 1..K+1 and
-// targets in cycles 0..K-1, each 200 us after its SYNC.
+// targets in cycles 0..K-1, each 200 us after its SYNC; the end of the run is a controlled stop: zero targets
+// and quick stop after SYNC K+1's feedback, SYNC K+2 whose feedback shows the drives stopped (switch on
+// disabled), NMT stop.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -65,9 +67,11 @@ TEST_GROUP(RealtimeLoop) {
 TEST(RealtimeLoop, NormalCyclesHaveTheHandComputedLatencyAndNoJitter) {
   CHECK(run_loop() == app::RealtimeOutcome::kFinished);
   CHECK(node->phase() == app::NodePhase::kFinished);
-  CHECK_EQUAL(11u, robot.sync_us.size());
-  for (std::uint64_t n = 1; n <= 11; ++n) check_sync_on_grid(n);
-  CHECK_EQUAL(11u, stats.sync_jitter.count());
+  CHECK_EQUAL(12u, robot.sync_us.size());  // SYNC 12: the drives report the stop
+  for (std::uint64_t n = 1; n <= 12; ++n) check_sync_on_grid(n);
+  CHECK_EQUAL(12u, stats.sync_jitter.count());
+  CHECK(bus.sent().back().frame == canopen::encode_nmt(canopen::NmtCommand::kStop, 0));
+  CHECK_EQUAL(robot.sync_time(12) + 160, bus.sent().back().t_us);  // on the fourth drive's statusword
   CHECK_EQUAL(0u, stats.sync_jitter.max_us());
   CHECK_EQUAL(10u, stats.cycle_latency.count());  // the final cycle sends no targets
   CHECK_EQUAL(200u, stats.cycle_latency.min_us());
@@ -78,7 +82,7 @@ TEST(RealtimeLoop, NormalCyclesHaveTheHandComputedLatencyAndNoJitter) {
   CHECK_EQUAL(0u, stats.syncs_with_backlog);
   CHECK_EQUAL(0u, stats.budget_exhausted);
   CHECK_EQUAL(bus.received(), stats.frames);  // every frame reached the node
-  CHECK_EQUAL(0u, bus.pending());
+  CHECK_EQUAL(2u, bus.pending());  // but the localization's two after the NMT stop
   CHECK_EQUAL(0u, node->counters().late_feedback);
   CHECK_EQUAL(0u, node->counters().missing_feedback);
   CHECK_EQUAL(11u, node->counters().cycles);
@@ -104,7 +108,7 @@ struct JitteryRobot final : test::ScriptedRobot {
 TEST(RealtimeLoop, SyncJitterStatisticsMatchHandComputedPercentiles) {
   JitteryRobot jittery;
   bus.set_peer(&jittery);
-  cfg.cycles = 19;               // SYNC 1..20: jitters 0, 3, ..., 57 us
+  cfg.cycles = 18;               // SYNC 1..19 and the stop's SYNC 20: jitters 0, 3, ..., 57 us
   loop_cfg.histogram_bin_us = 10;
   loop_cfg.deadline_slack_us = 40;
   CHECK(run_loop() == app::RealtimeOutcome::kFinished);
@@ -144,23 +148,38 @@ TEST(RealtimeLoop, LateFeedbackIsCountedWithItsLatency) {
 
 TEST(RealtimeLoop, MissingFeedbackFailsTheNodeAfterMaxMissingCycles) {
   robot.silent_from_sync = 6;  // SYNC 6, 7, 8 unanswered: missing at SYNC 7, 8 and, the third, at 9's time
+  cfg.stop_timeout_us = 5 * kT;
   CHECK(run_loop() == app::RealtimeOutcome::kNodeFailed);
-  STRCMP_CONTAINS("feedback missing", node->reason());
+  CHECK(node->supervisor().first_fault().code == app::FaultCode::kFeedbackMissing);
   CHECK_EQUAL(3u, node->counters().missing_feedback);
   CHECK_EQUAL(5u, node->counters().cycles);  // k = 0..4 on SYNC 1..5
-  CHECK_EQUAL(8u, robot.sync_us.size());     // SYNC 9 is not sent
-  // At SYNC 9's grid time: zero targets, quick stop (0x0002) to the four drives, NMT stop.
+  // At SYNC 9's grid time: zero targets and quick stop (0x0002) to the four drives; SYNC goes on (9..14) so
+  // that the drives can report the stop; none does (silent), so at the bound (5 T) the four get disable
+  // voltage (0x0000) and NMT stop follows.
+  CHECK_EQUAL(14u, robot.sync_us.size());
   const std::vector<test::SentFrame>& s = bus.sent();
   const std::uint64_t t9 = robot.sync_time(1) + 8 * kT;
-  CHECK(s.size() >= 6);
-  const std::size_t first = s.size() - 6;
+  std::size_t first = 0;
+  while (first < s.size() && s[first].t_us < t9) ++first;
+  CHECK(first + 5 < s.size());
   CHECK(s[first].frame == canopen::encode_torque_targets_raw(cfg.startup.layout, std::array<std::int16_t, 4>{}.data()));
-  for (std::size_t i = first; i < s.size(); ++i) CHECK_EQUAL(t9, s[i].t_us);
   for (int w = 0; w < 4; ++w) {
-    CHECK_EQUAL(0x201u + static_cast<std::uint32_t>(w), s[first + 1 + static_cast<std::size_t>(w)].frame.identifier());
-    CHECK_EQUAL(0x02, s[first + 1 + static_cast<std::size_t>(w)].frame.data[0]);
+    const test::SentFrame& q = s[first + 1 + static_cast<std::size_t>(w)];
+    CHECK_EQUAL(0x201u + static_cast<std::uint32_t>(w), q.frame.identifier());
+    CHECK_EQUAL(0x02, q.frame.data[0]);
+    CHECK_EQUAL(t9, q.t_us);
+  }
+  const std::size_t tail = s.size() - 5;
+  for (int w = 0; w < 4; ++w) {
+    const test::SentFrame& d = s[tail + static_cast<std::size_t>(w)];
+    CHECK_EQUAL(0x201u + static_cast<std::uint32_t>(w), d.frame.identifier());
+    CHECK_EQUAL(0x00, d.frame.data[0]);
+    CHECK_EQUAL(t9 + 5 * kT, d.t_us);
   }
   CHECK(s.back().frame == canopen::encode_nmt(canopen::NmtCommand::kStop, 0));
+  CHECK_EQUAL(t9 + 5 * kT, s.back().t_us);
+  CHECK_TRUE(node->supervisor().latched(app::FaultCode::kStopUnconfirmed));
+  CHECK_EQUAL(0x0Fu, node->supervisor().last_report().detail);
 }
 
 TEST(RealtimeLoop, AFrameThatTakesLongerThanTheSlackIsADeadlineMiss) {
@@ -194,10 +213,10 @@ TEST(RealtimeLoop, AFloodCannotHoldBackTheSync) {
   cfg.cycles = 12;
   cfg.max_missing_cycles = 10;
   CHECK(run_loop() == app::RealtimeOutcome::kFinished);
-  CHECK_EQUAL(13u, robot.sync_us.size());
+  CHECK_EQUAL(14u, robot.sync_us.size());
   CHECK_EQUAL(0u, node->sync().missed());
   CHECK(stats.sync_jitter.max_us() < 15);
-  for (std::uint64_t n = 1; n <= 13; ++n) {
+  for (std::uint64_t n = 1; n <= 14; ++n) {
     CHECK(robot.sync_time(n) >= robot.sync_time(1) + (n - 1) * kT);
     CHECK(robot.sync_time(n) < robot.sync_time(1) + (n - 1) * kT + 15);
   }
@@ -210,7 +229,7 @@ TEST(RealtimeLoop, AFloodCannotHoldBackTheSync) {
   CHECK(node->counters().late_feedback >= 1);
   CHECK(node->counters().missing_feedback >= 1);
   CHECK_EQUAL(bus.received(), stats.frames);
-  CHECK_EQUAL(0u, bus.pending());
+  CHECK_EQUAL(2u, bus.pending());  // the localization's two after the NMT stop
 }
 
 TEST(RealtimeLoop, BusOffFailsTheNodeAndErrorPassiveIsCounted) {
@@ -229,7 +248,8 @@ TEST(RealtimeLoop, BusOffFailsTheNodeAndErrorPassiveIsCounted) {
   } faulty;
   bus.set_peer(&faulty);
   CHECK(run_loop() == app::RealtimeOutcome::kNodeFailed);
-  STRCMP_EQUAL("CAN bus-off at cycle 2", node->reason());
+  CHECK(node->supervisor().first_fault().code == app::FaultCode::kBusOff);
+  CHECK_EQUAL(2u, node->supervisor().first_fault().cycle);
   CHECK_EQUAL(1u, node->counters().error_passive);
   CHECK_EQUAL(1u, node->counters().bus_off);
   CHECK_EQUAL(3u, faulty.sync_us.size());
@@ -258,7 +278,8 @@ TEST(RealtimeLoop, FramesDuringStartUpDoNotPostponeItsTimeouts) {
   bus.set_peer(&robot_without_node3);
   const std::uint64_t t_start = clock.now_us();
   CHECK(run_loop() == app::RealtimeOutcome::kNodeFailed);
-  STRCMP_CONTAINS("start-up failed (node 3): no boot-up", node->reason());
+  CHECK(node->supervisor().first_fault().code == app::FaultCode::kBootUpTimeout);
+  CHECK_EQUAL(3, node->supervisor().first_fault().node);
   const std::uint64_t t_fail = bus.sent().back().t_us;  // the NMT stop
   CHECK(t_fail > t_start + 2000000);
   CHECK(t_fail <= t_start + 2001000);

@@ -151,10 +151,20 @@ TEST(Layout, BusLoadNumbers) {
   DOUBLES_EQUAL(9.0, r.frames_per_cycle, 1e-12);
   DOUBLES_EQUAL(1105.0, r.bits_per_cycle, 1e-12);
   DOUBLES_EQUAL(0.5525, r.cyclic_load, 1e-12);
-  DOUBLES_EQUAL(3250.0, r.heartbeat_bits_per_s, 1e-9);  // 5 nodes x 10/s x 65 bits
-  DOUBLES_EQUAL(0.55575, r.total_load, 1e-12);
+  // 5 nodes x 10/s x 65 bits, and the master's heartbeat: 20/s x 65 bits
+  DOUBLES_EQUAL(3250.0 + 1300.0, r.heartbeat_bits_per_s, 1e-9);
+  DOUBLES_EQUAL(0.5525 + 0.00455, r.total_load, 1e-12);
   CHECK_TRUE(r.total_load < 0.6);
-  DOUBLES_EQUAL((0.6e6 - 3250.0) / 1105.0, max_rate_hz(l, 1e6, 0.6), 1e-9);
+  DOUBLES_EQUAL((0.6e6 - 4550.0) / 1105.0, max_rate_hz(l, 1e6, 0.6), 1e-9);
+  // Drive 3 on its own target RPDO (no dummy mapping): the shared frame stays, plus 75 bits; all four on their
+  // own: four 2-byte frames instead of the shared one.
+  r = bus_load(l, 500.0, 1e6, 1u << 2);
+  DOUBLES_EQUAL(10.0, r.frames_per_cycle, 1e-12);
+  DOUBLES_EQUAL(1105.0 + 75.0, r.bits_per_cycle, 1e-12);
+  r = bus_load(l, 500.0, 1e6, 0x0F);
+  DOUBLES_EQUAL(12.0, r.frames_per_cycle, 1e-12);
+  DOUBLES_EQUAL(1105.0 - 135.0 + 4 * 75.0, r.bits_per_cycle, 1e-12);
+  DOUBLES_EQUAL((0.6e6 - 4550.0) / 1270.0, max_rate_hz(l, 1e6, 0.6, 0x0F), 1e-9);
   l.position_schedule = PositionSchedule::kEveryCycle;
   r = bus_load(l, 500.0, 1e6);
   DOUBLES_EQUAL(12.0, r.frames_per_cycle, 1e-12);

@@ -239,7 +239,7 @@ TEST(RobotEmulator, HeartbeatsFollowTheSyncCountOrTheGivenClock) {
 
   hal::LockstepClock wall(5000000);
   Harness w(scenario(0));
-  w.robot.set_heartbeat_clock(&wall);
+  w.robot.set_node_clock(&wall);
   w.bring_up();
   for (int i = 0; i < 60; ++i) w.sync();  // SYNCs alone send none
   w.emitted.clear();

@@ -45,7 +45,7 @@ void ControlLog::on_cycle(const app::CycleRecord& r) {
     peak_F1_ = std::max(peak_F1_, std::fabs(r.control.u[0]));
     peak_F2_ = std::max(peak_F2_, std::fabs(r.control.u[1]));
   }
-  if (r.k % log_every_ != 0) return;
+  if (r.k % log_every_ != 0 && !r.stop) return;  // every n-th cycle, and the final record of a run stopped early
   const Eigen::Vector3d pt_measured = model::point_pose(vehicle_, r.measured) - r.ref.p;  // eq. (8)
   write_control_row(f_, r.t_s, r.ref, r.measured, pt_measured, r.control, r.torque_command);
 }

@@ -240,7 +240,7 @@ TEST(RobotFile, WritingAndReadingBackGivesTheIdenticalStruct) {
     r.motor.enabled = false;
     r.can.drive_node_ids = {9, 8, 7, 6};
     std::snprintf(r.can.interface, sizeof r.can.interface, "can1");
-    r.supervisor.max_missing_cycles = 1000000;
+    r.supervisor.max_missing_cycles = 30000;  // (30000 + 2) T = 60 s: the drives' target deadline fits UNSIGNED16 ms
     r.output.log_period_s = 0.02;
     // The file holds the entries that apply (the active trajectory type's); those come back identical.
     const std::string text = skid::config_file::robot_config_yaml(r, "round trip");

@@ -57,7 +57,7 @@ static_assert(kFaultCodeCount <= 64, "the latch is a 64-bit mask");
 enum class Reaction : std::uint8_t { kWarn = 0, kControlledStop, kQuickStop, kDisableVoltage };
 
 /// The reaction table: one reaction per code (docs/faults.md).
-inline constexpr Reaction kReactionTable[kFaultCodeCount] = {
+inline constexpr Reaction kReactionTable[] = {
     Reaction::kWarn,            // kNone (never reported)
     Reaction::kQuickStop,       // kConfigInvalid
     Reaction::kQuickStop,       // kBootUpTimeout
@@ -87,6 +87,8 @@ inline constexpr Reaction kReactionTable[kFaultCodeCount] = {
     Reaction::kWarn,            // kControllerVelocityFloor
     Reaction::kDisableVoltage,  // kStopUnconfirmed
 };
+static_assert(sizeof kReactionTable / sizeof kReactionTable[0] == kFaultCodeCount,
+              "the reaction table has one entry per fault code");
 
 constexpr Reaction reaction_of(FaultCode code) {
   const int i = static_cast<int>(code);

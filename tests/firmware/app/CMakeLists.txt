@@ -1,4 +1,4 @@
-skid_add_test(app_tests SOURCES control_node_test.cpp realtime_loop_test.cpp duration_histogram_test.cpp
+skid_add_test(app_tests SOURCES control_node_test.cpp realtime_loop_test.cpp duration_histogram_test.cpp supervisor_test.cpp
   LIBS skid_core LABELS firmware app)
 # Not with the sanitizers: they replace malloc themselves.
 if(NOT SKID_SANITIZE)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "app/control_node.hpp"
@@ -129,12 +130,17 @@ TEST_GROUP(ControlNode) {
       node->on_frame(canopen::encode_drive_feedback(cfg.startup.layout, w, {sw, 0.0, 0.0}, 30.0, nullptr), now);
   }
   // Runs a stop to its end: the next periods' SYNCs, each answered by the drives with statusword sw.
-  void complete_stop(std::uint16_t sw = 0x0040) {
+  // Returns the SYNCs it took (the drives report the stop at the first one after the command).
+  int complete_stop(std::uint16_t sw = 0x0040) {
+    int syncs = 0;
     for (int i = 0; i < 1000 && node->active(); ++i) {
+      const std::uint64_t n = node->counters().syncs_sent;
       now = node->next_deadline_us();
       node->on_time(now);
+      syncs += static_cast<int>(node->counters().syncs_sent - n);
       if (node->active()) drives_report(sw);
     }
+    return syncs;
   }
   const app::FaultRecord& first_fault() const { return node->supervisor().first_fault(); }
   void sync_now() {
@@ -293,7 +299,8 @@ TEST(ControlNode, EmcyWithAnErrorCodeFails) {
   CHECK_EQUAL(3, first_fault().node);
   CHECK_EQUAL(0x2310u, first_fault().detail);
   CHECK_EQUAL(0u, first_fault().cycle);
-  complete_stop();
+  // Zero targets and quick stop on the EMCY's reception; the drives report the stop at the next SYNC.
+  CHECK_EQUAL(1, complete_stop());
   CHECK(node->phase() == app::NodePhase::kFailed);
   CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
 }
@@ -308,11 +315,11 @@ TEST(ControlNode, DriveLeavingOperationEnabledFails) {
   CHECK_EQUAL(0x0008u, first_fault().detail);
   // The drive in fault applies no torque: only the other three are awaited.
   CHECK_EQUAL(0x0Du, node->stop_sequence().watched());
-  complete_stop();
+  CHECK_EQUAL(1, complete_stop());
   CHECK(node->phase() == app::NodePhase::kFailed);
 }
 
-TEST(ControlNode, EndOfRunLogsTheFinalStateDisablesAndStops) {
+TEST(ControlNode, EndOfRunLogsTheFinalStateAndMakesAControlledStop) {
   cfg.cycles = 2;
   ctrl.u = Eigen::Vector2d(400.0, 63.0);
   to_running();
@@ -420,6 +427,8 @@ TEST(ControlNode, BusOffWhileRunningFailsAndTheRefusedStopFramesAreCounted) {
   node->on_bus_state(hal::CanBusState::kErrorPassive, now + 7);
   node->on_bus_state(hal::CanBusState::kErrorPassive, now + 9);
   CHECK_EQUAL(2u, node->counters().error_passive);
+  CHECK_TRUE(node->supervisor().latched(app::FaultCode::kErrorPassive));  // a warning
+  CHECK_EQUAL(2u, node->supervisor().count(app::FaultCode::kErrorPassive));
   CHECK_EQUAL(now + 7, node->bus_state_since_us());
   CHECK(node->phase() == app::NodePhase::kRunning);
   sync_now();
@@ -446,4 +455,149 @@ TEST(ControlNode, BusOffBeforeStartFailsAtTheFirstReportAfterStart) {
   CHECK(node->phase() == app::NodePhase::kFailed);
   CHECK(first_fault().code == app::FaultCode::kBusOff);
   CHECK_FALSE(first_fault().running);
+}
+
+TEST(ControlNode, NonFiniteControllerOutputIsAFaultAndItsTargetsNeverLeave) {
+  to_running();
+  ctrl.u = Eigen::Vector2d(std::numeric_limits<double>::quiet_NaN(), 0.0);
+  sync_now();
+  const std::size_t before = sink.frames.size();
+  feedback(kOpEnabled, {});
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK(first_fault().code == app::FaultCode::kControllerNonFinite);
+  CHECK_EQUAL(1u, first_fault().cycle);
+  // The cycle's record is logged, then zero targets and quick stop: no frame carries the NaN's torque.
+  CHECK(sink.frames.at(before) == frame(0x200, {0, 0, 0, 0, 0, 0, 0, 0}));
+  CHECK_EQUAL(1u, node->counters().targets_sent);  // cycle 0's only
+  CHECK_EQUAL(1, complete_stop());
+  CHECK(node->phase() == app::NodePhase::kFailed);
+}
+
+TEST(ControlNode, AFailedNodeStaysFailedUntilResetThenStartsAgain) {
+  to_running();
+  canopen::EmcyMessage m;
+  m.node = 1;
+  m.error_code = 0x5000;
+  node->on_frame(canopen::encode_emcy(m), now);
+  complete_stop();
+  CHECK(node->phase() == app::NodePhase::kFailed);
+  const std::size_t before = sink.frames.size();
+  node->start(now);  // latched: nothing happens
+  CHECK(node->phase() == app::NodePhase::kFailed);
+  CHECK_EQUAL(before, sink.frames.size());
+  CHECK_TRUE(node->supervisor().latched(app::FaultCode::kEmcy));
+  CHECK_TRUE(node->reset(now));
+  CHECK(node->phase() == app::NodePhase::kIdle);
+  CHECK_FALSE(node->supervisor().latched(app::FaultCode::kEmcy));
+  node->start(now);
+  CHECK(node->phase() == app::NodePhase::kStartup);
+  CHECK(sink.frames.at(before) == frame(0x000, {0x82, 0x00}));  // NMT reset communication: a new start-up
+}
+
+TEST(ControlNode, AStopRequestLogsTheNextCycleAsTheStopAndEndsStopped) {
+  to_running();
+  node->request_stop(now);
+  CHECK(node->phase() == app::NodePhase::kRunning);  // until the next complete feedback
+  sync_now();
+  feedback(kOpEnabled, {});
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK_TRUE(rec.r.back().final);
+  CHECK_TRUE(rec.r.back().stop);
+  CHECK_EQUAL(1u, rec.r.back().k);
+  complete_stop();
+  CHECK(node->phase() == app::NodePhase::kStopped);
+  CHECK(first_fault().code == app::FaultCode::kNone);
+  CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
+}
+
+TEST(ControlNode, TheMasterProducesItsHeartbeatFromStartOnPreOperationalThenOperational) {
+  make();
+  node->start(now);
+  const std::uint64_t t0 = now;
+  for (int n : {1, 2, 3, 4, 16}) node->on_frame(canopen::encode_boot_up(static_cast<std::uint8_t>(n)), now);
+  // Before the configuration is done: pre-operational (0x7F) every 50 ms (can.master_heartbeat_ms) from t0.
+  std::vector<std::uint64_t> at;
+  std::vector<std::uint8_t> state;
+  std::size_t seen = sink.frames.size();
+  const auto collect = [&] {
+    for (; seen < sink.frames.size(); ++seen) {
+      if (sink.frames[seen].identifier() != 0x77F) continue;
+      CHECK_EQUAL(1, sink.frames[seen].dlc);
+      at.push_back(now);
+      state.push_back(sink.frames[seen].data[0]);
+    }
+  };
+  while (now < t0 + 120000) {
+    now = node->next_deadline_us();
+    node->on_time(now);
+    collect();
+  }
+  CHECK_EQUAL(2u, at.size());
+  CHECK_EQUAL(t0 + 50000, at[0]);
+  CHECK_EQUAL(t0 + 100000, at[1]);
+  CHECK_EQUAL(0x7F, state[0]);
+  serve_sdo();  // configuration done: NMT start, then operational (0x05)
+  while (now < t0 + 220000) {
+    now = node->next_deadline_us();
+    node->on_time(now);
+    if (node->awaiting()) feedback(kOpEnabled, {});
+    collect();
+  }
+  CHECK_EQUAL(4u, at.size());
+  CHECK_EQUAL(t0 + 200000, at[3]);
+  CHECK_EQUAL(0x05, state[3]);
+}
+
+TEST(ControlNode, AShortEmcyIsCountedAndReportedNotDropped) {
+  to_running();
+  node->on_frame(frame(0x083, {}), now);  // DLC 0: no error code to act on; a warning, the run goes on
+  CHECK_EQUAL(1u, node->counters().short_emcy);
+  CHECK_TRUE(node->supervisor().latched(app::FaultCode::kShortEmcy));
+  CHECK_EQUAL(3, node->supervisor().last_report().node);
+  CHECK_EQUAL(0u, node->supervisor().last_report().detail);  // its DLC
+  CHECK(node->phase() == app::NodePhase::kRunning);
+  node->on_frame(frame(0x083, {0x00, 0x10, 0x01}), now);  // DLC 3 with error code 0x1000: also an EMCY fault
+  CHECK_EQUAL(2u, node->counters().short_emcy);
+  CHECK_EQUAL(2u, node->supervisor().count(app::FaultCode::kShortEmcy));
+  CHECK(first_fault().code == app::FaultCode::kEmcy);
+  CHECK_EQUAL(0x1000u, first_fault().detail);
+  CHECK(node->phase() == app::NodePhase::kStopping);
+}
+
+TEST(ControlNode, ADriveThatRebootsOrLeavesOperationalStopsTheRobot) {
+  to_running();
+  node->on_frame(canopen::encode_heartbeat(2, canopen::NmtState::kOperational), now);
+  node->on_frame(canopen::encode_boot_up(2), now);  // drive 2 reset itself: its configuration is gone
+  CHECK(first_fault().code == app::FaultCode::kNodeRebooted);
+  CHECK_EQUAL(2, first_fault().node);
+  CHECK(node->phase() == app::NodePhase::kStopping);
+
+  delete node;
+  node = nullptr;
+  sink.frames.clear();
+  served = 0;
+  to_running();
+  node->on_frame(canopen::encode_heartbeat(16, canopen::NmtState::kOperational), now);
+  node->on_frame(canopen::encode_heartbeat(16, canopen::NmtState::kPreOperational), now);  // its PDOs stop
+  CHECK(first_fault().code == app::FaultCode::kNodeStateChanged);
+  CHECK_EQUAL(16, first_fault().node);
+  CHECK_EQUAL(static_cast<std::uint32_t>(canopen::NmtState::kPreOperational), first_fault().detail);
+  CHECK_EQUAL(1, complete_stop());
+  CHECK(node->phase() == app::NodePhase::kFailed);
+}
+
+TEST(ControlNode, TargetsRefusedForMaxMissingCyclesInARowStopTheRobot) {
+  to_running();
+  sink.refuse = true;
+  for (int i = 0; i < 2; ++i) {
+    sync_now();
+    feedback(kOpEnabled, {});
+    CHECK(node->phase() == app::NodePhase::kRunning);
+    CHECK_TRUE(node->supervisor().latched(app::FaultCode::kFrameRefused));  // a warning
+  }
+  sync_now();
+  feedback(kOpEnabled, {});  // the third cycle in a row whose targets did not go out
+  CHECK(first_fault().code == app::FaultCode::kTargetsRefused);
+  CHECK_EQUAL(3u, first_fault().aux);
+  CHECK_EQUAL(3u, first_fault().cycle);
 }

@@ -195,6 +195,7 @@ TEST(RealtimeLoop, AFrameThatTakesLongerThanTheSlackIsADeadlineMiss) {
   check_sync_on_grid(6);
   CHECK_EQUAL(1u, stats.deadline_misses);
   CHECK_EQUAL(1u, stats.syncs_with_backlog);
+  CHECK_EQUAL(1u, node->supervisor().count(app::FaultCode::kSyncLate));  // reported: a warning
   CHECK_EQUAL(250u, stats.sync_jitter.max_us());
   CHECK_EQUAL(bus.received(), stats.frames);  // the held frame was handed over too
   CHECK_EQUAL(0u, node->counters().late_feedback);
@@ -332,4 +333,38 @@ TEST(BusFrameSink, ForwardsTheDeadlineAndCountsRefusals) {
   CHECK_EQUAL(5000u, bus.sent()[0].deadline_us);
   CHECK(bus.sent()[1].result == hal::CanSendResult::kDeadlinePassed);
   CHECK(bus.sent()[2].result == hal::CanSendResult::kBusOff);
+}
+
+TEST(RealtimeLoop, TheStopIsConfirmedByStatuswordsThatComeAfterTheNextSync) {
+  // Every SYNC's feedback arrives 2.5 ms after it, after the next SYNC: the stop takes any statusword that
+  // shows the drive stopped, whichever SYNC it answers.
+  robot.first_us = 2500;
+  cfg.max_missing_cycles = 1000;
+  CHECK(run_loop() == app::RealtimeOutcome::kFinished);
+  CHECK_EQUAL(0x0F, node->stop_sequence().confirmed());
+  CHECK_EQUAL(0x0F, node->stop_sequence().watched());
+  CHECK_FALSE(node->supervisor().latched(app::FaultCode::kStopUnconfirmed));
+}
+
+TEST(RealtimeLoop, ALoopStarvedOfSyncForWholePeriodsIsAFaultNotASilentSkip) {
+  // After SYNC 4 a frame arrives 50 us before SYNC 5 is due and takes 10 T to receive (a flood, a host
+  // stall): SYNC 5 leaves 10 T late and the periods in between are skipped (SyncProducer::missed()). Each
+  // skipped period is a cycle without feedback: 9 or more >= max_missing_cycles (3) stop the robot at once.
+  robot.extra.after_sync = 4;
+  robot.extra.offset_us = kT - 50;
+  robot.extra.count = 1;
+  robot.extra.cost_us = 10 * kT;
+  CHECK(run_loop() == app::RealtimeOutcome::kNodeFailed);
+  CHECK(node->supervisor().first_fault().code == app::FaultCode::kSyncStarved);
+  CHECK(node->supervisor().first_fault().detail >= 9);  // periods skipped
+  CHECK(node->counters().sync_skipped >= 9);
+  CHECK(node->sync().missed() >= 9);
+  // The stop began when the late SYNC went out: zero targets and quick stop right after it.
+  const std::vector<test::SentFrame>& s = bus.sent();
+  std::size_t i = 0;
+  while (i < s.size() && !(s[i].frame.identifier() == 0x080 && s[i].t_us > robot.sync_time(4) + 5 * kT)) ++i;
+  CHECK(i + 5 < s.size());
+  CHECK(s[i + 1].frame == canopen::encode_torque_targets_raw(cfg.startup.layout, std::array<std::int16_t, 4>{}.data()));
+  CHECK_EQUAL(0x201u, s[i + 2].frame.identifier());
+  CHECK_EQUAL(0x02, s[i + 2].frame.data[0]);
 }

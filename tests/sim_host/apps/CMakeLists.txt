@@ -22,3 +22,15 @@ add_test(NAME config_docs_match_the_tables
 add_test(NAME config_doc_check_detects_a_stale_doc
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/config_doc_test.sh $<TARGET_FILE:skid-sim> ${PROJECT_SOURCE_DIR}/docs/robot-config.md)
 set_tests_properties(config_docs_match_the_tables config_doc_check_detects_a_stale_doc PROPERTIES LABELS "docs")
+
+# The drives end safe whatever happens to skid-fw: killed (SIGKILL) mid-run, they stop on their own on the
+# master's missing heartbeat (0x1016 / 0x6007, configured at start-up); on SIGTERM skid-fw makes a controlled
+# stop and leaves a complete CSV (docs/faults.md, docs/hil.md).
+skid_add_vcan_test(hil_kill_stops_the_drives IFACE vcan_hil_kill TIMEOUT 300
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_loss_of_master.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
+          $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml 100 1000
+  LABELS hil)
+skid_add_vcan_test(hil_sigterm_controlled_stop IFACE vcan_hil_term TIMEOUT 300
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_sigterm.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
+          $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml
+  LABELS hil)

@@ -4,6 +4,10 @@
 # times out.
 #   hil_pair.sh SKID_FW SKID_PLANT SCENARIO ROBOT_FILE CONTROLLER OUT_DIR [skid-fw options...]
 # $PLANT_OPTS (word-split) adds skid-plant options, e.g. PLANT_OPTS=--realtime.
+# Lock-step: skid-plant lets its nodes' time run on after --master-silence-s of wall time without a frame (a
+# dead firmware, docs/hil.md); the default is the drives' consumer time of the master's heartbeat (150 ms),
+# shorter than the stalls of a loaded host under user-mode Linux, so the pair passes $MASTER_SILENCE_S
+# (default 20 s): a stall then never stops the drives.
 set -euo pipefail
 fw=$1 plant=$2 scenario=$3 robot=$4 controller=$5 out=$6
 shift 6
@@ -11,7 +15,8 @@ iface=${SKID_VCAN_IFACE:-vcan0}
 mkdir -p "$out"
 ready=$(mktemp -u "${TMPDIR:-/tmp}/hil_ready.XXXXXX")
 "$plant" "$scenario" --iface "$iface" --controller "$controller" --out "$out" --exit-on-stop \
-  --idle-timeout-s 60 --ready-file "$ready" ${PLANT_OPTS:-} > "$out/plant.log" 2>&1 &
+  --idle-timeout-s 60 --ready-file "$ready" --master-silence-s "${MASTER_SILENCE_S:-20}" ${PLANT_OPTS:-} \
+  > "$out/plant.log" 2>&1 &
 plant_pid=$!
 for _ in $(seq 1 600); do  # up to 30 s: process start is slow in user-mode Linux
   [[ -e $ready ]] && break

@@ -5,7 +5,10 @@
 # Under user-mode Linux (no CAN in this kernel) every system call is intercepted, so the loop is far
 # slower than on a real kernel: the test runs at RATE_HZ (100) and tolerates missed cycles
 # (--max-missing 1000) and host stalls of up to 5 s (--heartbeat-timeout-ms 5000, the default is 250 ms);
-# it checks that the run completes and reports, not how well it meets deadlines.
+# it checks that the run completes and reports, not how well it meets deadlines. For the same reason the
+# drives' consumer time of the master's heartbeat is 2 s (supervisor.master_heartbeat_timeout_ms, default
+# 150 ms) and the stop waits up to 10 s for the drives' report (stop_timeout_ms, default 500 ms): the
+# firmware's receive queue can lag the bus by more than 500 ms there.
 set -euo pipefail
 sim=$1 fw=$2 plant=$3 src=$4 controller=$5 duration=$6 rate=$7
 here=$(cd "$(dirname "$0")" && pwd)
@@ -16,6 +19,7 @@ scenario="$work/$name.yaml"
 sed -e "s/^duration_s:.*/duration_s: $duration/" -e "s/rate_hz: [0-9.e+]*/rate_hz: $rate/" -e "s/rms_window_s: *\[[^]]*\]/rms_window_s: [0, $duration]/" "$src" > "$scenario"
 robot="$work/$name.robot.yaml"
 "$sim" robot-config "$scenario" --out "$robot"
+sed -i -e "s/^  master_heartbeat_timeout_ms:.*/  master_heartbeat_timeout_ms: 2000/" -e "s/^  stop_timeout_ms:.*/  stop_timeout_ms: 10000/" "$robot"
 PLANT_OPTS=--realtime "$here/hil_pair.sh" "$fw" "$plant" "$scenario" "$robot" "$controller" "$work/rt" --mode realtime --max-missing 1000 --heartbeat-timeout-ms 5000 | tee "$work/out.txt"
 grep -q "skid-fw: finished" "$work/out.txt"
 grep -q "SYNC period jitter .*p99" "$work/out.txt"

@@ -254,3 +254,162 @@ TEST(RobotEmulator, HeartbeatsFollowTheSyncCountOrTheGivenClock) {
   for (const CanFrame& f : w.emitted) n += (f.identifier() >= 0x701 && f.identifier() <= 0x77F) ? 1 : 0;
   CHECK_EQUAL(5, n);
 }
+
+namespace {
+
+constexpr std::uint8_t kMaster = 127;
+
+int count_emcy(const std::vector<CanFrame>& frames, std::uint16_t code) {
+  int n = 0;
+  for (const CanFrame& f : frames) {
+    canopen::EmcyMessage m;
+    if (canopen::decode_emcy(f, m) && m.error_code == code) ++n;
+  }
+  return n;
+}
+
+/// A running robot whose drives have seen the master's heartbeat (the consumer armed) and a target.
+void run_with_master(Harness& h, int syncs) {
+  for (int i = 0; i < syncs; ++i) {
+    if (i % 25 == 0) h.send(canopen::encode_heartbeat(kMaster, canopen::NmtState::kOperational));  // every 50 ms
+    h.sync();
+    const std::int16_t t[4] = {100, 100, 100, 100};
+    h.send(canopen::encode_torque_targets_raw(h.layout, t));
+  }
+}
+
+}  // namespace
+
+TEST(RobotEmulator, TheStartUpConfiguresTheDrivesLossOfMasterObjects) {
+  Harness h(scenario(0));
+  h.bring_up();
+  for (int w = 0; w < 4; ++w) {
+    const canopen::OdTable& od = h.robot.drive(w).od();
+    CHECK_EQUAL(canopen::consumer_heartbeat_entry(kMaster, 150), od.get(0x1016, 1));  // master, 150 ms
+    CHECK_EQUAL(3u, od.get(0x6007, 0));         // quick stop
+    CHECK_EQUAL(2000u, od.get(0x1006, 0));      // T
+    CHECK_EQUAL(2000u, od.get(0x1007, 0));      // the SYNC window: T
+    CHECK_EQUAL(240u, od.get(0x1019, 0));       // the master's SYNC counter overflow
+    CHECK_EQUAL(10u, od.get(0x1401, 5));        // the target RPDO's deadline: (3 + 2) T = 10 ms
+  }
+}
+
+TEST(RobotEmulator, DrivesStopOnTheirOwnWhenTheMastersHeartbeatStops) {
+  Harness h(scenario(0));
+  h.bring_up();
+  h.cfg.target_deadline_ms = 0;
+  for (int w = 0; w < 4; ++w) h.robot.drive(w).od().set(0x1401, 5, 0);  // deadline off: the consumer alone
+  run_with_master(h, 26);  // heartbeats at SYNC 1 and 26 (after the bring-up's SYNCs)
+  const std::uint64_t last_hb = h.robot.drive(0).consumer_last_us();
+  CHECK_TRUE(h.robot.drive(0).consumer_armed());
+  CHECK(h.robot.drive(0).torque_target_nm() > 0.0);
+  // SYNC and targets go on, the heartbeat does not: 150 ms after the last one every drive stops.
+  std::vector<CanFrame> all;
+  int syncs = 0;
+  while (h.robot.drive(0).operation_enabled() && syncs < 200) {
+    h.sync();
+    ++syncs;
+    all.insert(all.end(), h.emitted.begin(), h.emitted.end());
+    const std::int16_t t[4] = {100, 100, 100, 100};
+    h.send(canopen::encode_torque_targets_raw(h.layout, t));
+  }
+  CHECK_EQUAL(4, count_emcy(all, emu::emcy_code::kHeartbeatLost));
+  for (int w = 0; w < 4; ++w) {
+    const emu::DriveEmulator& d = h.robot.drive(w);
+    CHECK_EQUAL(0.0, d.torque_target_nm());
+    CHECK_EQUAL(1u, d.torque_events().size());
+    const emu::TorqueOffEvent& e = d.torque_events()[0];
+    CHECK(e.reason == emu::TorqueOffReason::kMasterHeartbeatLost);
+    CHECK_EQUAL(last_hb + 150000, e.deadline_us);
+    CHECK(e.time_us >= e.deadline_us);
+    CHECK(e.time_us <= e.deadline_us + 2000);  // noticed at the first SYNC after the deadline (a gap longer than the time)
+    CHECK_EQUAL(3, e.abort_option);
+  }
+  // Quick stop in cyclic synchronous torque mode: quick stop active at once, switch on disabled at the
+  // drive's next cycle (0x605A = 2).
+  h.sync();
+  CHECK(h.robot.drive(0).device().state() == canopen::Cia402State::kSwitchOnDisabled);
+}
+
+TEST(RobotEmulator, AKilledMasterLeavesTheBusSilentAndTheDrivesStopAfterTheConsumerTime) {
+  // Lock-step: no SYNC, no frame at all; the host tells the emulator how long the bus has been silent.
+  Harness h(scenario(0));
+  h.bring_up();
+  run_with_master(h, 30);
+  const std::uint64_t t_last = h.robot.node_time_us();
+  const std::uint64_t last_hb = h.robot.drive(0).consumer_last_us();
+  CHECK_EQUAL(150000u, h.robot.master_consumer_time_us());
+  h.emitted.clear();
+  h.robot.on_silence(100000, h.to_master);  // 100 ms: the deadline (10 ms) has passed
+  h.pump();
+  for (int w = 0; w < 4; ++w) {
+    const emu::DriveEmulator& d = h.robot.drive(w);
+    CHECK_EQUAL(0.0, d.torque_target_nm());
+    CHECK_EQUAL(1u, d.torque_events().size());
+    CHECK(d.torque_events()[0].reason == emu::TorqueOffReason::kTargetDeadline);
+    CHECK_EQUAL(t_last + 10000, d.torque_events()[0].deadline_us);  // the last targets came at t_last
+  }
+  CHECK_EQUAL(4, count_emcy(h.emitted, emu::emcy_code::kRpdoTimeout));
+  h.emitted.clear();
+  h.robot.on_silence(200000, h.to_master);
+  h.pump();
+  CHECK_EQUAL(4, count_emcy(h.emitted, emu::emcy_code::kHeartbeatLost));  // reported too, torque already off
+  CHECK(last_hb + 150000 <= t_last + 200000);
+  for (int w = 0; w < 4; ++w) CHECK_EQUAL(1u, h.robot.drive(w).torque_events().size());
+}
+
+TEST(RobotEmulator, ASyncWhoseLengthDoesNotMatch0x1019IsIgnoredWithEmcy8240) {
+  Harness h(scenario(0));
+  h.bring_up();
+  h.emitted.clear();
+  h.send(canopen::encode_sync(0x080, 0));  // no counter, but 0x1019 = 240
+  CHECK_EQUAL(5, count_emcy(h.emitted, emu::emcy_code::kSyncLength));  // four drives and the localization
+  int tpdos = 0;
+  for (const CanFrame& f : h.emitted) tpdos += (f.identifier() >= 0x181 && f.identifier() <= 0x190) ? 1 : 0;
+  CHECK_EQUAL(0, tpdos);  // not processed
+  h.emitted.clear();
+  h.send(canopen::encode_sync(0x080, 0));
+  CHECK_EQUAL(0, count_emcy(h.emitted, emu::emcy_code::kSyncLength));  // once, until a right one comes
+}
+
+TEST(RobotEmulator, ADriveWithoutDummyMappingGetsItsOwnTargetRpdo) {
+  sim::Scenario sc = scenario(0);
+  sc.drives.dummy_mapping = {1, 0, 1, 1};
+  Harness h(sc);
+  h.bring_up();
+  CHECK_EQUAL(0x02, h.seq.own_target_mask());
+  CHECK_EQUAL(0x302u, h.robot.drive(1).od().get(0x1401, 1));  // its RPDO2: 0x300 + node, valid
+  CHECK_EQUAL(1u, h.robot.drive(1).od().get(0x1601, 0));      // 0x6071 alone
+  CHECK_EQUAL(0x60710010u, h.robot.drive(1).od().get(0x1601, 1));
+  CHECK_EQUAL(0x200u, h.robot.drive(0).od().get(0x1401, 1));  // the others share 0x200
+  h.send(canopen::encode_own_target(h.layout, 1, 500));
+  const std::int16_t t[4] = {100, 100, 100, 100};
+  h.send(canopen::encode_torque_targets_raw(h.layout, t));  // the shared frame does not reach drive 2
+  DOUBLES_EQUAL(15.0, h.robot.drive(1).torque_target_nm(), 1e-12);  // 500 per mille of 30 N m
+  DOUBLES_EQUAL(3.0, h.robot.drive(0).torque_target_nm(), 1e-12);
+}
+
+TEST(RobotEmulator, QuickStopCompletesAtTheNextSyncOnANodeClockToo) {
+  for (bool wall_clock : {false, true}) {
+    hal::LockstepClock wall(5000000);
+    Harness h(scenario(0));
+    if (wall_clock) h.robot.set_node_clock(&wall);
+    h.bring_up();
+    for (int w = 0; w < 4; ++w)
+      h.send(canopen::encode_controlword_rpdo(h.layout, w, canopen::controlword_of(canopen::Cia402Command::kQuickStop)));
+    CHECK(h.robot.drive(0).device().state() == canopen::Cia402State::kQuickStopActive);
+    wall.advance_us(2000);
+    h.sync();
+    int reported = 0;
+    for (const CanFrame& f : h.emitted) {
+      const double rated[4] = {30, 30, 30, 30};
+      int wheel = -1;
+      canopen::DriveFeedback fb;
+      if (canopen::decode_drive_feedback(h.layout, f, rated, wheel, fb)) {
+        CHECK(canopen::decode_statusword(fb.statusword) == canopen::Cia402State::kSwitchOnDisabled);
+        ++reported;
+      }
+    }
+    CHECK_EQUAL(4, reported);
+  }
+}

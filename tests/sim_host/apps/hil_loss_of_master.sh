@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# skid-fw is killed (SIGKILL) mid-run over vcan: no stop frame can go out, and the emulated drives must stop
+# on their own, through what the start-up configured on them (0x1016: the master's heartbeat, consumer time
+# supervisor.master_heartbeat_timeout_ms; 0x6007 = 3: quick stop).
+#   hil_loss_of_master.sh SKID_SIM SKID_FW SKID_PLANT SCENARIO_YAML RATE_HZ CONSUMER_MS
+# Both sides run in real time (skid-plant --realtime: the drives' supervision on CLOCK_MONOTONIC), so the
+# consumer time is wall time. The tolerances of hil_realtime.sh apply (user-mode Linux is slow): RATE_HZ 100,
+# --max-missing 1000 (so the target RPDO's deadline, (1000 + 2) T = 10 s, comes after the consumer time),
+# --heartbeat-timeout-ms 5000, and CONSUMER_MS longer than the host's stalls.
+# Checks: skid-fw died by the signal while tracking; every drive then turned its torque off for the reason
+# "master heartbeat lost" (not a controlword, not NMT), no earlier than the consumer time after the master's
+# last heartbeat (the drive's own rule), with the quick stop of 0x6007; before the kill no drive had turned
+# its torque off. Prints, per drive, the time from the master's last heartbeat and from the kill to the
+# torque off (figures, not thresholds).
+set -euo pipefail
+sim=$1 fw=$2 plant=$3 src=$4 rate=$5 consumer_ms=$6
+iface=${SKID_VCAN_IFACE:-vcan0}
+work=$(mktemp -d "${TMPDIR:-/tmp}/hil_kill.XXXXXX")
+plant_pid='' fw_pid=''
+cleanup() {
+  [[ -n $fw_pid ]] && kill -9 "$fw_pid" 2>/dev/null || true
+  [[ -n $plant_pid ]] && kill "$plant_pid" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+name=$(sed -n 's/^name: *//p' "$src")
+scenario="$work/$name.yaml"
+sed -e "s/^duration_s:.*/duration_s: 60/" -e "s/rate_hz: [0-9.e+]*/rate_hz: $rate/" -e "s/rms_window_s: *\[[^]]*\]/rms_window_s: [0, 60]/" "$src" > "$scenario"
+robot="$work/$name.robot.yaml"
+"$sim" robot-config "$scenario" --out "$robot"
+sed -i -e "s/^  master_heartbeat_timeout_ms:.*/  master_heartbeat_timeout_ms: $consumer_ms/" "$robot"
+mkdir -p "$work/out"
+ready="$work/ready"
+"$plant" "$scenario" --iface "$iface" --controller iol --out "$work/out" --realtime --idle-timeout-s 5 \
+  --ready-file "$ready" > "$work/plant.log" 2>&1 &
+plant_pid=$!
+for _ in $(seq 1 600); do
+  [[ -e $ready ]] && break
+  kill -0 "$plant_pid" 2>/dev/null || break
+  sleep 0.05
+done
+[[ -e $ready ]] || { echo "hil_loss_of_master: skid-plant did not come up" >&2; cat "$work/plant.log" >&2; exit 1; }
+"$fw" "$robot" --iface "$iface" --controller iol --out "$work/out" --mode realtime --max-missing 1000 \
+  --heartbeat-timeout-ms 5000 > "$work/fw.log" 2>&1 &
+fw_pid=$!
+for _ in $(seq 1 1200); do  # up to 60 s for the start-up
+  grep -q "supervisor ready -> tracking" "$work/fw.log" && break
+  kill -0 "$fw_pid" 2>/dev/null || break
+  sleep 0.05
+done
+grep -q "supervisor ready -> tracking" "$work/fw.log" || { echo "hil_loss_of_master: no run" >&2; cat "$work/fw.log" "$work/plant.log" >&2; exit 1; }
+sleep 2  # mid-run
+kill -0 "$fw_pid" || { echo "hil_loss_of_master: skid-fw ended before the kill" >&2; cat "$work/fw.log" >&2; exit 1; }
+before=$(grep -c "torque off" "$work/plant.log" || true)
+read -r kill_s _ < /proc/uptime
+kill -9 "$fw_pid"
+fw_rc=0
+wait "$fw_pid" || fw_rc=$?
+fw_pid=''
+plant_rc=0
+wait "$plant_pid" || plant_rc=$?  # it gives up 5 s after the last frame (exit 4)
+plant_pid=''
+cat "$work/fw.log"
+cat "$work/plant.log"
+[[ $fw_rc == 137 ]] || { echo "hil_loss_of_master: skid-fw exit $fw_rc, expected 137 (SIGKILL)" >&2; exit 1; }
+[[ $plant_rc == 4 ]] || { echo "hil_loss_of_master: skid-plant exit $plant_rc, expected 4 (bus silent)" >&2; exit 1; }
+[[ $before == 0 ]] || { echo "hil_loss_of_master: a drive turned its torque off before the kill" >&2; exit 1; }
+echo "hil_loss_of_master: killed at uptime $kill_s s; consumer time $consumer_ms ms"
+for w in 1 2 3 4; do
+  line=$(grep "drive of wheel $w .*torque off" "$work/plant.log" || true)
+  [[ $(printf '%s\n' "$line" | grep -c "torque off") == 1 ]] || { echo "hil_loss_of_master: drive $w: not exactly one torque-off event" >&2; exit 1; }
+  grep -q "master heartbeat lost (EMCY 0x8130), 0x6007 = 3" <<< "$line" || { echo "hil_loss_of_master: drive $w did not stop on the master's heartbeat" >&2; exit 1; }
+  grep -q "consumer time $consumer_ms ms" <<< "$line" || { echo "hil_loss_of_master: drive $w: consumer time not $consumer_ms ms" >&2; exit 1; }
+  after_hb=$(sed -n 's/.*, \([0-9.]*\) ms after the master.s last heartbeat.*/\1/p' <<< "$line")
+  mono=$(sed -n 's/.*(mono \([0-9.]*\) s).*/\1/p' <<< "$line")
+  awk -v a="$after_hb" -v c="$consumer_ms" 'BEGIN { exit !(a >= c) }' || { echo "hil_loss_of_master: drive $w stopped $after_hb ms after the last heartbeat, before the consumer time" >&2; exit 1; }
+  awk -v w="$w" -v a="$after_hb" -v m="$mono" -v k="$kill_s" \
+    'BEGIN { printf "hil_loss_of_master: drive %d: torque off %.1f ms after the master'"'"'s last heartbeat, %.0f ms after the kill\n", w, a, (m - k) * 1000 }'
+done

@@ -173,13 +173,7 @@ void StartupSequencer::configure_node(int n, std::uint64_t now_us, FrameSink& si
   } else {
     reading_rated_ = false;
     if (!build_localization_script(config_, script_)) {
-      StartupError e;
-      e.kind = script_.out_of_range() ? StartupErrorKind::kValueOutOfRange : StartupErrorKind::kScriptOverflow;
-      e.node = progress_.node;
-      e.index = script_.bad_request().index;
-      e.sub = script_.bad_request().sub;
-      e.value = script_.bad_request().value;
-      fail(e);
+      fail_script();
       return;
     }
   }
@@ -190,16 +184,20 @@ void StartupSequencer::configure_node(int n, std::uint64_t now_us, FrameSink& si
   after_script(now_us, sink);
 }
 
+void StartupSequencer::fail_script() {
+  StartupError e;
+  e.kind = script_.out_of_range() ? StartupErrorKind::kValueOutOfRange : StartupErrorKind::kScriptOverflow;
+  e.node = progress_.node;
+  e.index = script_.bad_request().index;
+  e.sub = script_.bad_request().sub;
+  e.value = script_.bad_request().value;
+  fail(e);
+}
+
 void StartupSequencer::configure_drive_main(std::uint64_t now_us, FrameSink& sink, std::size_t first) {
   const int w = configuring_;
   if (!build_drive_script(config_, w, max_torque_permille_[w], ((own_target_mask_ >> w) & 1u) != 0, script_)) {
-    StartupError e;
-    e.kind = script_.out_of_range() ? StartupErrorKind::kValueOutOfRange : StartupErrorKind::kScriptOverflow;
-    e.node = progress_.node;
-    e.index = script_.bad_request().index;
-    e.sub = script_.bad_request().sub;
-    e.value = script_.bad_request().value;
-    fail(e);
+    fail_script();
     return;
   }
   progress_.steps = script_.size();

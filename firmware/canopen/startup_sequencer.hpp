@@ -167,6 +167,8 @@ class StartupSequencer {
 
  private:
   void fail(const StartupError& e);
+  /// A script that could not be built: a value out of its object's range, or no room.
+  void fail_script();
   void configure_node(int n, std::uint64_t now_us, FrameSink& sink);  // n: 0..3 drives, 4 localization
   void configure_drive_main(std::uint64_t now_us, FrameSink& sink, std::size_t first);
   void after_script(std::uint64_t now_us, FrameSink& sink);

@@ -117,8 +117,8 @@ bool SdoScriptBase::add(const SdoRequest& r) {
   return true;
 }
 
-bool SdoScriptBase::add_write(std::uint8_t node, std::uint16_t index, std::uint8_t sub, std::uint32_t value,
-                              std::uint8_t size) {
+SdoRequest SdoScriptBase::write_request(std::uint8_t node, std::uint16_t index, std::uint8_t sub, std::uint32_t value,
+                                        std::uint8_t size) {
   SdoRequest r;
   r.node = node;
   r.index = index;
@@ -126,18 +126,17 @@ bool SdoScriptBase::add_write(std::uint8_t node, std::uint16_t index, std::uint8
   r.direction = SdoDirection::kWrite;
   r.value = value;
   r.size = size;
-  return add(r);
+  return r;
+}
+
+bool SdoScriptBase::add_write(std::uint8_t node, std::uint16_t index, std::uint8_t sub, std::uint32_t value,
+                              std::uint8_t size) {
+  return add(write_request(node, index, sub, value, size));
 }
 
 bool SdoScriptBase::add_optional_write(std::uint8_t node, std::uint16_t index, std::uint8_t sub, std::uint32_t value,
                                        std::uint8_t size) {
-  SdoRequest r;
-  r.node = node;
-  r.index = index;
-  r.sub = sub;
-  r.direction = SdoDirection::kWrite;
-  r.value = value;
-  r.size = size;
+  SdoRequest r = write_request(node, index, sub, value, size);
   r.optional = true;
   return add(r);
 }

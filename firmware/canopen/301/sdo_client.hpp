@@ -126,6 +126,8 @@ class SdoScriptBase {
   ~SdoScriptBase() = default;
 
  private:
+  static SdoRequest write_request(std::uint8_t node, std::uint16_t index, std::uint8_t sub, std::uint32_t value,
+                                  std::uint8_t size);
   SdoRequest* requests_;
   SdoResult* results_;
   std::size_t capacity_;

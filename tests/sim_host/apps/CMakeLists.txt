@@ -28,8 +28,10 @@ set_tests_properties(config_docs_match_the_tables config_doc_check_detects_a_sta
 # stop and leaves a complete CSV (docs/faults.md, docs/hil.md).
 skid_add_vcan_test(hil_kill_stops_the_drives IFACE vcan_hil_kill TIMEOUT 300
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_loss_of_master.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
-          $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml 100 1000
+          $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml 100 5000
   LABELS hil)
+# Real time under user-mode Linux: alone, so that the other tests' load does not stall it past its bounds.
+set_tests_properties(hil_kill_stops_the_drives PROPERTIES RUN_SERIAL TRUE)
 skid_add_vcan_test(hil_sigterm_controlled_stop IFACE vcan_hil_term TIMEOUT 300
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_sigterm.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
           $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml

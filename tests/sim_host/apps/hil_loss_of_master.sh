@@ -6,13 +6,14 @@
 # Both sides run in real time (skid-plant --realtime: the drives' supervision on CLOCK_MONOTONIC), so the
 # consumer time is wall time. The tolerances of hil_realtime.sh apply (user-mode Linux is slow): RATE_HZ 100,
 # --max-missing 1000 (so the target RPDO's deadline, (1000 + 2) T = 10 s, comes after the consumer time),
-# --heartbeat-timeout-ms 5000, and CONSUMER_MS longer than the host's stalls.
+# --heartbeat-timeout-ms 5000, and CONSUMER_MS longer than the host's stalls (5000 ms, the same bound).
 # Checks: skid-fw died by the signal while tracking; every drive then turned its torque off for the reason
 # "master heartbeat lost" (not a controlword, not NMT), no earlier than the consumer time after the master's
 # last heartbeat (the drive's own rule), with the quick stop of 0x6007; before the kill no drive had turned
 # its torque off. Prints, per drive, the time from the master's last heartbeat and from the kill to the
 # torque off (figures, not thresholds).
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/hil_common.sh"
 sim=$1 fw=$2 plant=$3 src=$4 rate=$5 consumer_ms=$6
 iface=${SKID_VCAN_IFACE:-vcan0}
 work=$(mktemp -d "${TMPDIR:-/tmp}/hil_kill.XXXXXX")
@@ -34,26 +35,19 @@ ready="$work/ready"
 "$plant" "$scenario" --iface "$iface" --controller iol --out "$work/out" --realtime --idle-timeout-s 5 \
   --ready-file "$ready" > "$work/plant.log" 2>&1 &
 plant_pid=$!
-for _ in $(seq 1 600); do
-  [[ -e $ready ]] && break
-  kill -0 "$plant_pid" 2>/dev/null || break
-  sleep 0.05
-done
-[[ -e $ready ]] || { echo "hil_loss_of_master: skid-plant did not come up" >&2; cat "$work/plant.log" >&2; exit 1; }
+hil_wait_for_file "$ready" "$plant_pid" "$work/plant.log" "hil_loss_of_master: skid-plant"
 "$fw" "$robot" --iface "$iface" --controller iol --out "$work/out" --mode realtime --max-missing 1000 \
   --heartbeat-timeout-ms 5000 > "$work/fw.log" 2>&1 &
 fw_pid=$!
-for _ in $(seq 1 1200); do  # up to 60 s for the start-up
-  grep -q "supervisor ready -> tracking" "$work/fw.log" && break
-  kill -0 "$fw_pid" 2>/dev/null || break
-  sleep 0.05
-done
-grep -q "supervisor ready -> tracking" "$work/fw.log" || { echo "hil_loss_of_master: no run" >&2; cat "$work/fw.log" "$work/plant.log" >&2; exit 1; }
+hil_wait_for_line "$work/fw.log" "supervisor ready -> tracking" "$fw_pid" || { echo "hil_loss_of_master: no run" >&2; cat "$work/fw.log" "$work/plant.log" >&2; exit 1; }
 sleep 2  # mid-run
-kill -0 "$fw_pid" || { echo "hil_loss_of_master: skid-fw ended before the kill" >&2; cat "$work/fw.log" >&2; exit 1; }
 before=$(grep -c "torque off" "$work/plant.log" || true)
 read -r kill_s _ < /proc/uptime
-kill -9 "$fw_pid"
+if ! kill -9 "$fw_pid" 2>/dev/null; then
+  echo "hil_loss_of_master: skid-fw ended before the kill" >&2
+  cat "$work/fw.log" "$work/plant.log" >&2
+  exit 1
+fi
 fw_rc=0
 wait "$fw_pid" || fw_rc=$?
 fw_pid=''

@@ -9,6 +9,7 @@
 # shorter than the stalls of a loaded host under user-mode Linux, so the pair passes $MASTER_SILENCE_S
 # (default 20 s): a stall then never stops the drives.
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/hil_common.sh"
 fw=$1 plant=$2 scenario=$3 robot=$4 controller=$5 out=$6
 shift 6
 iface=${SKID_VCAN_IFACE:-vcan0}
@@ -18,14 +19,7 @@ ready=$(mktemp -u "${TMPDIR:-/tmp}/hil_ready.XXXXXX")
   --idle-timeout-s 60 --ready-file "$ready" --master-silence-s "${MASTER_SILENCE_S:-20}" ${PLANT_OPTS:-} \
   > "$out/plant.log" 2>&1 &
 plant_pid=$!
-for _ in $(seq 1 600); do  # up to 30 s: process start is slow in user-mode Linux
-  [[ -e $ready ]] && break
-  kill -0 "$plant_pid" 2>/dev/null || break
-  sleep 0.05
-done
-if [[ ! -e $ready ]]; then
-  echo "hil_pair: skid-plant did not come up:" >&2
-  cat "$out/plant.log" >&2
+if ! hil_wait_for_file "$ready" "$plant_pid" "$out/plant.log" "hil_pair: skid-plant"; then
   kill "$plant_pid" 2>/dev/null || true
   exit 1
 fi

@@ -6,6 +6,7 @@
 # the NMT stop (exit 3: the scenario's run did not complete).
 #   hil_sigterm.sh SKID_SIM SKID_FW SKID_PLANT SCENARIO_YAML
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/hil_common.sh"
 sim=$1 fw=$2 plant=$3 src=$4
 iface=${SKID_VCAN_IFACE:-vcan0}
 work=$(mktemp -d "${TMPDIR:-/tmp}/hil_term.XXXXXX")
@@ -26,20 +27,11 @@ ready="$work/ready"
 "$plant" "$scenario" --iface "$iface" --controller iol --out "$work/out" --exit-on-stop --idle-timeout-s 60 \
   --master-silence-s 20 --ready-file "$ready" > "$work/plant.log" 2>&1 &
 plant_pid=$!
-for _ in $(seq 1 600); do
-  [[ -e $ready ]] && break
-  kill -0 "$plant_pid" 2>/dev/null || break
-  sleep 0.05
-done
-[[ -e $ready ]] || { echo "hil_sigterm: skid-plant did not come up" >&2; cat "$work/plant.log" >&2; exit 1; }
+hil_wait_for_file "$ready" "$plant_pid" "$work/plant.log" "hil_sigterm: skid-plant"
 "$fw" "$robot" --iface "$iface" --controller iol --out "$work/out" --watchdog-s 30 > "$work/fw.log" 2>&1 &
 fw_pid=$!
-for _ in $(seq 1 1200); do
-  grep -q "supervisor ready -> tracking" "$work/fw.log" && break
-  kill -0 "$fw_pid" 2>/dev/null || break
-  sleep 0.05
-done
-sleep 2
+hil_wait_for_line "$work/fw.log" "supervisor ready -> tracking" "$fw_pid" || { echo "hil_sigterm: no run" >&2; cat "$work/fw.log" "$work/plant.log" >&2; exit 1; }
+sleep 2  # mid-run
 kill -0 "$fw_pid" || { echo "hil_sigterm: skid-fw ended before the signal" >&2; cat "$work/fw.log" >&2; exit 1; }
 kill -TERM "$fw_pid"
 fw_rc=0

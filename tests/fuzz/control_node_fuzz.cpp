@@ -92,7 +92,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Queue to_node, to_robot;
   NodeSink sink;
   sink.layout = &fx.layout;
-  sink.limit_permille = fx.config.startup.max_torque_permille;
+  sink.limit_permille = static_cast<std::uint16_t>(canopen::max_torque_permille(fx.config.startup.peak_torque_nm, fx.sc.robot.motor.rated_torque_nm));
   sink.to_robot = &to_robot;
   emu::RobotEmulator robot(fx.sc, fx.layout, fx.config.period_us);
   app::ControlNode node(fx.config, fx.sc.robot.vehicle, fx.traj, *ctrl, sink);

@@ -62,7 +62,7 @@ namespace {
 app::ControlNodeConfig envelope_config() {
   app::ControlNodeConfig cfg;
   cfg.motor = model::MotorEnvelope<double>{};
-  cfg.startup.max_torque_permille = cfg.motor.max_torque_permille();
+  cfg.startup.peak_torque_nm = cfg.motor.peak_torque_nm;  // 0x6072 = round(1000 peak / rated) from 0x6076
   cfg.governor = control::GovernorConfig<double>{};
   cfg.governor_envelope = control::GovernorEnvelope<double>::of(model::VehicleParams<double>{}, cfg.motor, 0.9);
   return cfg;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "app/control_node.hpp"
@@ -92,7 +93,7 @@ TEST_GROUP(ControlNode) {
     cfg.period_us = 2000;
     cfg.cycles = 1000;
     cfg.feedback_deadline_us = 1000;
-    cfg.startup.max_torque_permille = 3333;
+    cfg.startup.peak_torque_nm = 99.99;  // 0x6072 = 3333 per mille of the 30 N m read from 0x6076
   }
   void teardown() override { delete node; }
   void make() {
@@ -124,6 +125,24 @@ TEST_GROUP(ControlNode) {
     node->on_frame(canopen::encode_localization_pose(cfg.startup.layout, s, nullptr), now);
     node->on_frame(canopen::encode_localization_twist(cfg.startup.layout, s, nullptr), now);
   }
+  void drives_report(std::uint16_t sw) {
+    for (int w = 0; w < 4; ++w)
+      node->on_frame(canopen::encode_drive_feedback(cfg.startup.layout, w, {sw, 0.0, 0.0}, 30.0, nullptr), now);
+  }
+  // Runs a stop to its end: the next periods' SYNCs, each answered by the drives with statusword sw.
+  // Returns the SYNCs it took (the drives report the stop at the first one after the command).
+  int complete_stop(std::uint16_t sw = 0x0040) {
+    int syncs = 0;
+    for (int i = 0; i < 1000 && node->active(); ++i) {
+      const std::uint64_t n = node->counters().syncs_sent;
+      now = node->next_deadline_us();
+      node->on_time(now);
+      syncs += static_cast<int>(node->counters().syncs_sent - n);
+      if (node->active()) drives_report(sw);
+    }
+    return syncs;
+  }
+  const app::FaultRecord& first_fault() const { return node->supervisor().first_fault(); }
   void sync_now() {
     CHECK_FALSE(node->awaiting());
     now = node->next_deadline_us();
@@ -159,9 +178,10 @@ TEST(ControlNode, StartupReachesRunningAtTheFirstSyncWithAllDrivesEnabled) {
   for (int n : {1, 2, 3, 4, 16}) node->on_frame(canopen::encode_boot_up(static_cast<std::uint8_t>(n)), now);
   CHECK_TRUE(node->awaiting());  // SDO reply
   serve_sdo();
-  // 34 transfers per drive; localization: 0x1017, TPDO1 (7: COB-ID, count 0, 2 entries, count, type,
-  // COB-ID), TPDO2 (9: 4 entries).
-  CHECK_EQUAL(4u * 34u + 17u, count_id(0x601) + count_id(0x602) + count_id(0x603) + count_id(0x604) + count_id(0x610));
+  // 40 transfers per drive: the read of 0x6076, 0x6060, 0x1017, 0x6072, 0x1016:1, 0x6007, 0x1006 = 0,
+  // 0x1019, 0x1006 = T, 0x1007, then 30 for the four PDOs; localization (21): 0x1017, the four SYNC
+  // objects, TPDO1 (7: COB-ID, count 0, 2 entries, count, type, COB-ID), TPDO2 (9: 4 entries).
+  CHECK_EQUAL(4u * 40u + 21u, count_id(0x601) + count_id(0x602) + count_id(0x603) + count_id(0x604) + count_id(0x610));
   // Enable phase: first SYNC one period after NMT start; drives in switch on disabled get shutdown.
   sync_now();
   CHECK_EQUAL(now, node->last_sync_us());
@@ -233,11 +253,16 @@ TEST(ControlNode, MissingFeedbackStopsTheDrivesAfterThreeCycles) {
   std::size_t before = sink.frames.size();
   now = node->next_deadline_us();
   node->on_time(now);
-  CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_CONTAINS("feedback missing", node->reason());
-  CHECK_EQUAL(0u, count_id(0x080, before));  // no further SYNC
+  // The stop begins: zero targets, quick stop to each drive; SYNC goes on so that the drives report.
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK(first_fault().code == app::FaultCode::kFeedbackMissing);
+  CHECK(first_fault().reaction == app::Reaction::kQuickStop);
+  CHECK_EQUAL(3u, first_fault().aux);  // cycles in a row
   CHECK(sink.frames.at(before) == frame(0x200, {0, 0, 0, 0, 0, 0, 0, 0}));
   for (std::uint32_t n = 1; n <= 4; ++n) CHECK(sink.frames.at(before + n) == frame(0x200 + n, {0x02, 0x00}));  // quick stop
+  CHECK_EQUAL(0u, count_id(0x000, before));  // no NMT stop before the drives report
+  drives_report(0x0040);  // switch on disabled: the quick stop has completed
+  CHECK(node->phase() == app::NodePhase::kFailed);
   CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
   CHECK_FALSE(node->active());
   CHECK_FALSE(node->awaiting());
@@ -256,9 +281,10 @@ TEST(ControlNode, HeartbeatTimeoutFails) {
   CHECK(node->phase() == app::NodePhase::kRunning);
   now = node->next_deadline_us();
   node->on_time(now);
-  CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_CONTAINS("heartbeat timeout (node 1)", node->reason());
-  CHECK_EQUAL(1u, node->counters().heartbeat_timeouts);
+  CHECK(node->phase() == app::NodePhase::kFailed);  // every node silent: no drive can report, NMT stop at once
+  CHECK(first_fault().code == app::FaultCode::kHeartbeatTimeout);
+  CHECK_EQUAL(1, first_fault().node);
+  CHECK_EQUAL(5u, node->counters().heartbeat_timeouts);  // all five nodes fell silent together
   CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
 }
 
@@ -268,19 +294,32 @@ TEST(ControlNode, EmcyWithAnErrorCodeFails) {
   m.node = 3;
   m.error_code = 0x2310;
   node->on_frame(canopen::encode_emcy(m), now);
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK(first_fault().code == app::FaultCode::kEmcy);
+  CHECK_EQUAL(3, first_fault().node);
+  CHECK_EQUAL(0x2310u, first_fault().detail);
+  CHECK_EQUAL(0u, first_fault().cycle);
+  // Zero targets and quick stop on the EMCY's reception; the drives report the stop at the next SYNC.
+  CHECK_EQUAL(1, complete_stop());
   CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_CONTAINS("EMCY (node 3) code 0x2310", node->reason());
+  CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
 }
 
 TEST(ControlNode, DriveLeavingOperationEnabledFails) {
   to_running();
   sync_now();
   node->on_frame(canopen::encode_drive_feedback(cfg.startup.layout, 1, {0x0008, 0, 0}, 30.0, nullptr), now);  // fault
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK(first_fault().code == app::FaultCode::kDriveLeftOperationEnabled);
+  CHECK_EQUAL(2, first_fault().node);
+  CHECK_EQUAL(0x0008u, first_fault().detail);
+  // The drive in fault applies no torque: only the other three are awaited.
+  CHECK_EQUAL(0x0Du, node->stop_sequence().watched());
+  CHECK_EQUAL(1, complete_stop());
   CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_CONTAINS("drive left operation enabled (node 2)", node->reason());
 }
 
-TEST(ControlNode, EndOfRunLogsTheFinalStateDisablesAndStops) {
+TEST(ControlNode, EndOfRunLogsTheFinalStateAndMakesAControlledStop) {
   cfg.cycles = 2;
   ctrl.u = Eigen::Vector2d(400.0, 63.0);
   to_running();
@@ -290,14 +329,21 @@ TEST(ControlNode, EndOfRunLogsTheFinalStateDisablesAndStops) {
   const std::size_t before = sink.frames.size();
   const int evals = ctrl.evaluations;
   feedback(kOpEnabled, {});
+  // A controlled stop: zero targets and quick stop, NMT stop once the drives report the stop complete.
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK(node->supervisor().stop_cause() == app::StopCause::kEndOfRun);
+  CHECK(node->supervisor().stop_reaction() == app::Reaction::kControlledStop);
+  CHECK_EQUAL(before + 5, sink.frames.size());
+  drives_report(0x0040);
   CHECK(node->phase() == app::NodePhase::kFinished);
+  CHECK(first_fault().code == app::FaultCode::kNone);
   CHECK_EQUAL(3u, rec.r.size());
   CHECK_TRUE(rec.r[2].final);
   CHECK_EQUAL(2u, rec.r[2].k);
   CHECK_EQUAL(evals + 1, ctrl.evaluations);
   CHECK_EQUAL(0.0, rec.r[2].torque_command.nm[0]);
   CHECK(sink.frames.at(before) == frame(0x200, {0, 0, 0, 0, 0, 0, 0, 0}));
-  for (std::uint32_t n = 1; n <= 4; ++n) CHECK(sink.frames.at(before + n) == frame(0x200 + n, {0x00, 0x00}));  // disable voltage
+  for (std::uint32_t n = 1; n <= 4; ++n) CHECK(sink.frames.at(before + n) == frame(0x200 + n, {0x02, 0x00}));  // quick stop
   CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
   CHECK_EQUAL(before + 6, sink.frames.size());
 }
@@ -311,7 +357,9 @@ TEST(ControlNode, BootUpMissingFailsWithTheNode) {
     node->on_time(now);
   }
   CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_CONTAINS("start-up failed (node 3): no boot-up", node->reason());
+  CHECK(first_fault().code == app::FaultCode::kBootUpTimeout);
+  CHECK_EQUAL(3, first_fault().node);
+  CHECK_FALSE(first_fault().running);
 }
 
 TEST(ControlNode, ConfigCheckNamesTheField) {
@@ -327,7 +375,9 @@ TEST(ControlNode, StartWithAnInvalidConfigurationFailsNamingTheFieldAndTheRange)
   make();
   node->start(now);
   CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_EQUAL("invalid configuration: max_missing_cycles must be >= 1", node->reason());
+  CHECK(first_fault().code == app::FaultCode::kConfigInvalid);
+  STRCMP_EQUAL("max_missing_cycles", node->config_error().field);
+  STRCMP_EQUAL(">= 1", node->config_error().allowed);
   // No start-up frame (NMT reset) went out; only the stop: zero targets, quick stop to each drive, NMT stop.
   CHECK_EQUAL(1u, count_id(0x000));  // the NMT stop only
   CHECK(sink.frames.at(0) == frame(0x200, {0, 0, 0, 0, 0, 0, 0, 0}));
@@ -348,7 +398,8 @@ TEST(ControlNode, TargetsAndSyncCarryTheNextSyncAsDeadlineStopFramesNone) {
   CHECK_EQUAL(hal::kNoTxDeadline, sink.deadlines.front());
   const std::size_t before = sink.frames.size();
   sync_now();
-  feedback(kOpEnabled, {});  // k = 1 = cycles: final record, zero targets, disable, NMT stop
+  feedback(kOpEnabled, {});  // k = 1 = cycles: final record, zero targets, quick stop
+  drives_report(0x0040);     // the drives report the stop: NMT stop
   CHECK(node->phase() == app::NodePhase::kFinished);
   CHECK_EQUAL(before + 1 + 6, sink.frames.size());  // SYNC, then the six stop frames
   for (std::size_t i = before + 1; i < sink.frames.size(); ++i) CHECK_EQUAL(hal::kNoTxDeadline, sink.deadlines[i]);
@@ -376,16 +427,21 @@ TEST(ControlNode, BusOffWhileRunningFailsAndTheRefusedStopFramesAreCounted) {
   node->on_bus_state(hal::CanBusState::kErrorPassive, now + 7);
   node->on_bus_state(hal::CanBusState::kErrorPassive, now + 9);
   CHECK_EQUAL(2u, node->counters().error_passive);
+  CHECK_TRUE(node->supervisor().latched(app::FaultCode::kErrorPassive));  // a warning
+  CHECK_EQUAL(2u, node->supervisor().count(app::FaultCode::kErrorPassive));
   CHECK_EQUAL(now + 7, node->bus_state_since_us());
   CHECK(node->phase() == app::NodePhase::kRunning);
   sync_now();
   const std::size_t before = sink.frames.size();
   sink.refuse = true;  // a bus-off controller takes no frame
   node->on_bus_state(hal::CanBusState::kBusOff, now);
-  CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_EQUAL("CAN bus-off at cycle 1", node->reason());
+  CHECK(node->phase() == app::NodePhase::kFailed);  // nothing can go out or come in: NMT stop at once
+  CHECK(first_fault().code == app::FaultCode::kBusOff);
+  CHECK(first_fault().reaction == app::Reaction::kDisableVoltage);
+  CHECK_TRUE(first_fault().running);
+  CHECK_EQUAL(1u, first_fault().cycle);
   CHECK_EQUAL(1u, node->counters().bus_off);
-  CHECK_EQUAL(6u, node->counters().tx_refused);  // zero targets, 4 quick stops, NMT stop
+  CHECK_EQUAL(6u, node->counters().tx_refused);  // zero targets, 4 disable voltage, NMT stop
   CHECK_EQUAL(before, sink.frames.size());
   CHECK(node->bus_state() == hal::CanBusState::kBusOff);
 }
@@ -397,5 +453,151 @@ TEST(ControlNode, BusOffBeforeStartFailsAtTheFirstReportAfterStart) {
   node->start(now);
   node->on_bus_state(hal::CanBusState::kBusOff, now);
   CHECK(node->phase() == app::NodePhase::kFailed);
-  STRCMP_EQUAL("CAN bus-off", node->reason());
+  CHECK(first_fault().code == app::FaultCode::kBusOff);
+  CHECK_FALSE(first_fault().running);
+}
+
+TEST(ControlNode, NonFiniteControllerOutputIsAFaultAndItsTargetsNeverLeave) {
+  to_running();
+  ctrl.u = Eigen::Vector2d(std::numeric_limits<double>::quiet_NaN(), 0.0);
+  sync_now();
+  const std::size_t before = sink.frames.size();
+  feedback(kOpEnabled, {});
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK(first_fault().code == app::FaultCode::kControllerNonFinite);
+  CHECK_EQUAL(1u, first_fault().cycle);
+  // The cycle's record is logged, then zero targets and quick stop: no frame carries the NaN's torque.
+  CHECK(sink.frames.at(before) == frame(0x200, {0, 0, 0, 0, 0, 0, 0, 0}));
+  CHECK_EQUAL(1u, node->counters().targets_sent);  // cycle 0's only
+  CHECK_EQUAL(1, complete_stop());
+  CHECK(node->phase() == app::NodePhase::kFailed);
+}
+
+TEST(ControlNode, AFailedNodeStaysFailedUntilResetThenStartsAgain) {
+  to_running();
+  canopen::EmcyMessage m;
+  m.node = 1;
+  m.error_code = 0x5000;
+  node->on_frame(canopen::encode_emcy(m), now);
+  complete_stop();
+  CHECK(node->phase() == app::NodePhase::kFailed);
+  const std::size_t before = sink.frames.size();
+  node->start(now);  // latched: nothing happens
+  CHECK(node->phase() == app::NodePhase::kFailed);
+  CHECK_EQUAL(before, sink.frames.size());
+  CHECK_TRUE(node->supervisor().latched(app::FaultCode::kEmcy));
+  CHECK_TRUE(node->reset(now));
+  CHECK(node->phase() == app::NodePhase::kIdle);
+  CHECK_FALSE(node->supervisor().latched(app::FaultCode::kEmcy));
+  node->start(now);
+  CHECK(node->phase() == app::NodePhase::kStartup);
+  CHECK(sink.frames.at(before) == frame(0x000, {0x82, 0x00}));  // NMT reset communication: a new start-up
+}
+
+TEST(ControlNode, AStopRequestLogsTheNextCycleAsTheStopAndEndsStopped) {
+  to_running();
+  node->request_stop(now);
+  CHECK(node->phase() == app::NodePhase::kRunning);  // until the next complete feedback
+  sync_now();
+  feedback(kOpEnabled, {});
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK_TRUE(rec.r.back().final);
+  CHECK_TRUE(rec.r.back().stop);
+  CHECK_EQUAL(1u, rec.r.back().k);
+  complete_stop();
+  CHECK(node->phase() == app::NodePhase::kStopped);
+  CHECK(first_fault().code == app::FaultCode::kNone);
+  CHECK(sink.frames.back() == frame(0x000, {0x02, 0x00}));
+}
+
+TEST(ControlNode, TheMasterProducesItsHeartbeatFromStartOnPreOperationalThenOperational) {
+  make();
+  node->start(now);
+  const std::uint64_t t0 = now;
+  for (int n : {1, 2, 3, 4, 16}) node->on_frame(canopen::encode_boot_up(static_cast<std::uint8_t>(n)), now);
+  // Before the configuration is done: pre-operational (0x7F) every 50 ms (can.master_heartbeat_ms) from t0.
+  std::vector<std::uint64_t> at;
+  std::vector<std::uint8_t> state;
+  std::size_t seen = sink.frames.size();
+  const auto collect = [&] {
+    for (; seen < sink.frames.size(); ++seen) {
+      if (sink.frames[seen].identifier() != 0x77F) continue;
+      CHECK_EQUAL(1, sink.frames[seen].dlc);
+      at.push_back(now);
+      state.push_back(sink.frames[seen].data[0]);
+    }
+  };
+  while (now < t0 + 120000) {
+    now = node->next_deadline_us();
+    node->on_time(now);
+    collect();
+  }
+  CHECK_EQUAL(2u, at.size());
+  CHECK_EQUAL(t0 + 50000, at[0]);
+  CHECK_EQUAL(t0 + 100000, at[1]);
+  CHECK_EQUAL(0x7F, state[0]);
+  serve_sdo();  // configuration done: NMT start, then operational (0x05)
+  while (now < t0 + 220000) {
+    now = node->next_deadline_us();
+    node->on_time(now);
+    if (node->awaiting()) feedback(kOpEnabled, {});
+    collect();
+  }
+  CHECK_EQUAL(4u, at.size());
+  CHECK_EQUAL(t0 + 200000, at[3]);
+  CHECK_EQUAL(0x05, state[3]);
+}
+
+TEST(ControlNode, AShortEmcyIsCountedAndReportedNotDropped) {
+  to_running();
+  node->on_frame(frame(0x083, {}), now);  // DLC 0: no error code to act on; a warning, the run goes on
+  CHECK_EQUAL(1u, node->counters().short_emcy);
+  CHECK_TRUE(node->supervisor().latched(app::FaultCode::kShortEmcy));
+  CHECK_EQUAL(3, node->supervisor().last_report().node);
+  CHECK_EQUAL(0u, node->supervisor().last_report().detail);  // its DLC
+  CHECK(node->phase() == app::NodePhase::kRunning);
+  node->on_frame(frame(0x083, {0x00, 0x10, 0x01}), now);  // DLC 3 with error code 0x1000: also an EMCY fault
+  CHECK_EQUAL(2u, node->counters().short_emcy);
+  CHECK_EQUAL(2u, node->supervisor().count(app::FaultCode::kShortEmcy));
+  CHECK(first_fault().code == app::FaultCode::kEmcy);
+  CHECK_EQUAL(0x1000u, first_fault().detail);
+  CHECK(node->phase() == app::NodePhase::kStopping);
+}
+
+TEST(ControlNode, ADriveThatRebootsOrLeavesOperationalStopsTheRobot) {
+  to_running();
+  node->on_frame(canopen::encode_heartbeat(2, canopen::NmtState::kOperational), now);
+  node->on_frame(canopen::encode_boot_up(2), now);  // drive 2 reset itself: its configuration is gone
+  CHECK(first_fault().code == app::FaultCode::kNodeRebooted);
+  CHECK_EQUAL(2, first_fault().node);
+  CHECK(node->phase() == app::NodePhase::kStopping);
+
+  delete node;
+  node = nullptr;
+  sink.frames.clear();
+  served = 0;
+  to_running();
+  node->on_frame(canopen::encode_heartbeat(16, canopen::NmtState::kOperational), now);
+  node->on_frame(canopen::encode_heartbeat(16, canopen::NmtState::kPreOperational), now);  // its PDOs stop
+  CHECK(first_fault().code == app::FaultCode::kNodeStateChanged);
+  CHECK_EQUAL(16, first_fault().node);
+  CHECK_EQUAL(static_cast<std::uint32_t>(canopen::NmtState::kPreOperational), first_fault().detail);
+  CHECK_EQUAL(1, complete_stop());
+  CHECK(node->phase() == app::NodePhase::kFailed);
+}
+
+TEST(ControlNode, TargetsRefusedForMaxMissingCyclesInARowStopTheRobot) {
+  to_running();
+  sink.refuse = true;
+  for (int i = 0; i < 2; ++i) {
+    sync_now();
+    feedback(kOpEnabled, {});
+    CHECK(node->phase() == app::NodePhase::kRunning);
+    CHECK_TRUE(node->supervisor().latched(app::FaultCode::kFrameRefused));  // a warning
+  }
+  sync_now();
+  feedback(kOpEnabled, {});  // the third cycle in a row whose targets did not go out
+  CHECK(first_fault().code == app::FaultCode::kTargetsRefused);
+  CHECK_EQUAL(3u, first_fault().aux);
+  CHECK_EQUAL(3u, first_fault().cycle);
 }

@@ -42,3 +42,16 @@ add_test(NAME cli_numbers_are_checked
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_numbers.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
                  $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml)
 set_tests_properties(cli_numbers_are_checked PROPERTIES LABELS "apps;no-qemu-user" PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+# The drives end safe whatever happens to skid-fw: killed (SIGKILL) mid-run, they stop on their own on the
+# master's missing heartbeat (0x1016 / 0x6007, configured at start-up); on SIGTERM skid-fw makes a controlled
+# stop and leaves a complete CSV (docs/faults.md, docs/hil.md).
+skid_add_vcan_test(hil_kill_stops_the_drives IFACE vcan_hil_kill TIMEOUT 300
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_loss_of_master.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
+          $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml 100 5000
+  LABELS hil)
+# Real time under user-mode Linux: alone, so that the other tests' load does not stall it past its bounds.
+set_tests_properties(hil_kill_stops_the_drives PROPERTIES RUN_SERIAL TRUE)
+skid_add_vcan_test(hil_sigterm_controlled_stop IFACE vcan_hil_term TIMEOUT 300
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_sigterm.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
+          $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml
+  LABELS hil)

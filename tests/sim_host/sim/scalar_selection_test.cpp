@@ -6,6 +6,7 @@
 
 #include "app/controller_set.hpp"
 #include "apps/scalar_comparison.hpp"
+#include "check/reference_check.hpp"
 #include "scenario/scenario_parser.hpp"
 #include "sim/controller_factory.hpp"
 #include "sim/run.hpp"
@@ -123,17 +124,21 @@ TEST(ScalarSelection, TheFirmwaresControllerSetRunsTheConfiguredArithmetic) {
   }
 }
 
-// The firmware-mode promise of the fixed-point controllers on a feasible scenario (default motors).
-TEST(ScalarSelection, FixedPointTracksLikeDoubleOnTheYardLoop) {
-  const sim::Scenario sc = builtin("example-yard-loop");
-  for (auto kind : {control::ControllerKind::kIol, control::ControllerKind::kDfl, control::ControllerKind::kBackstepping}) {
-    const sim::ScalarComparison c = sim::compare_scalars(sc, kind, sim::Mode::kFirmware);
-    const auto& d = c.by_scalar[static_cast<int>(control::ScalarKind::kDouble)];
-    const auto& q = c.by_scalar[static_cast<int>(control::ScalarKind::kFixed)];
-    CHECK(d.result.completed);
-    CHECK(q.result.completed);
-    CHECK_EQUAL(0u, q.saturated_steps);
-    CHECK(std::abs(q.position_rms_m - d.position_rms_m) <= 0.05 * d.position_rms_m + 0.005);
-    CHECK(fixed_point_within_tolerance(c));
+// The firmware-mode promise of the fixed-point controllers on the feasible scenarios (default motors): every
+// scenario whose reference skid-sim check finds within the envelope.
+TEST(ScalarSelection, FixedPointTracksLikeDoubleOnTheFeasibleScenarios) {
+  for (const char* name : {"example-yard-loop", "atrv2-poly", "atrv2-sine", "atrv2-yard-ice"}) {
+    const sim::Scenario sc = builtin(name);
+    CHECK_TEXT(sim::check_reference(sc).feasible(), name);
+    for (auto kind : {control::ControllerKind::kIol, control::ControllerKind::kDfl, control::ControllerKind::kBackstepping}) {
+      const sim::ScalarComparison c = sim::compare_scalars(sc, kind, sim::Mode::kFirmware);
+      const auto& d = c.by_scalar[static_cast<int>(control::ScalarKind::kDouble)];
+      const auto& q = c.by_scalar[static_cast<int>(control::ScalarKind::kFixed)];
+      CHECK_TEXT(d.result.completed, name);
+      CHECK_TEXT(q.result.completed, name);
+      CHECK_EQUAL_TEXT(0u, q.saturated_steps, name);
+      CHECK_TEXT(std::abs(q.position_rms_m - d.position_rms_m) <= 0.05 * d.position_rms_m + 0.005, name);
+      CHECK_TEXT(fixed_point_within_tolerance(c), name);
+    }
   }
 }

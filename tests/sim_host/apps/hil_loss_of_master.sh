@@ -32,7 +32,10 @@ robot="$work/$name.robot.yaml"
 sed -i -e "s/^  master_heartbeat_timeout_ms:.*/  master_heartbeat_timeout_ms: $consumer_ms/" "$robot"
 mkdir -p "$work/out"
 ready="$work/ready"
-"$plant" "$scenario" --iface "$iface" --controller iol --out "$work/out" --realtime --idle-timeout-s 5 \
+# skid-plant gives up on a silent bus only well after the drives' consumer time has run out (else it may exit
+# before they notice the missing master, and nothing is seen).
+idle_s=$(awk -v c="$consumer_ms" 'BEGIN { printf "%g", c / 1000 + 5 }')
+"$plant" "$scenario" --iface "$iface" --controller iol --out "$work/out" --realtime --idle-timeout-s "$idle_s" \
   --ready-file "$ready" > "$work/plant.log" 2>&1 &
 plant_pid=$!
 hil_wait_for_file "$ready" "$plant_pid" "$work/plant.log" "hil_loss_of_master: skid-plant"
@@ -52,7 +55,7 @@ fw_rc=0
 wait "$fw_pid" || fw_rc=$?
 fw_pid=''
 plant_rc=0
-wait "$plant_pid" || plant_rc=$?  # it gives up 5 s after the last frame (exit 4)
+wait "$plant_pid" || plant_rc=$?  # it gives up idle_s after the last frame (exit 4)
 plant_pid=''
 cat "$work/fw.log"
 cat "$work/plant.log"

@@ -6,6 +6,11 @@ endforeach()
 
 skid_add_test(tracking_controller_tests SOURCES tracking_controller_test.cpp LIBS skid_core LABELS firmware control)
 skid_add_test(envelope_tests SOURCES wheel_allocation_test.cpp reference_governor_test.cpp saturation_response_test.cpp LIBS skid_core LABELS firmware control)
+# GCC 12's aarch64 back end stops with an internal compiler error (vect_transform_reduction) in the vectoriser on
+# the brute-force loops of this test; the test is compiled without loop vectorisation there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
+  set_source_files_properties(wheel_allocation_test.cpp PROPERTIES COMPILE_OPTIONS "-fno-tree-vectorize")
+endif()
 
 # Not with the sanitizers: they replace malloc themselves.
 if(NOT SKID_SANITIZE)

@@ -332,7 +332,14 @@ consteval Param integer(const char* key, const char* unit, const char* range, co
     detail::append(p.allowed, range);
   }
   p.get = [](const void* o, int) { return static_cast<double>(detail::member<M>(o)); };
-  p.set = [](void* o, int, double v) { detail::member<M>(o) = static_cast<detail::value_of<M>>(v); };
+  // A value the member's type cannot hold (only a direct set() can pass one: the readers check the range first)
+  // is stored as the type's nearest limit, NaN as 0: never a conversion with undefined behaviour.
+  p.set = [](void* o, int, double v) {
+    constexpr double lo = static_cast<double>(std::numeric_limits<V>::min());
+    constexpr double hi = static_cast<double>(std::numeric_limits<V>::max());
+    detail::member<M>(o) = !(v == v) ? V{0} : v <= lo ? std::numeric_limits<V>::min()
+                                          : v >= hi ? std::numeric_limits<V>::max() : static_cast<V>(v);
+  };
   return p;
 }
 

@@ -129,6 +129,9 @@ TEST(RobotFile, EveryBoundOfEveryTableIsEnforced) {
           const auto ref = skid::config::find_param(c, bv.set_path.c_str());
           CHECK_TEXT(static_cast<bool>(ref), bv.set_path.c_str());
           ref.set(bad);
+          // A value the member's type cannot hold (-1 for an unsigned count) is stored at the type's limit; the
+          // loader refuses it by the range before storing (tested below through the file for the others).
+          if (ref.get() != bad) continue;
           const skid::config::ConfigError e = c.check();
           const std::string what = bv.set_path + " = " + skid::config_file::format_number(bad);
           CHECK_TEXT(!e.ok(), what.c_str());

@@ -16,6 +16,14 @@ function(skid_add_test name)
   endif()
 endfunction()
 
+# The closed-loop scenario runs and sweeps are host tests (label no-qemu-user): under the aarch64 preset's
+# qemu-user they took most of CI's time, so a cross build with an emulator does not build them either.
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  set(SKID_HOST_ONLY_TESTS OFF)
+else()
+  set(SKID_HOST_ONLY_TESTS ON)
+endif()
+
 foreach(_dir firmware hal sim_host tools docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_dir}/CMakeLists.txt)
     add_subdirectory(${_dir})

@@ -1,3 +1,7 @@
+if(NOT SKID_HOST_ONLY_TESTS)
+  return()
+endif()
+
 # Closed-loop runs of whole scenarios: host only (under qemu-user they took 335 s); the aarch64 preset runs the
 # unit tests of the same code.
 skid_add_test(sim_tests SOURCES iol_closed_loop_test.cpp run_test.cpp scalar_selection_test.cpp LIBS skid_apps_common LABELS sim no-qemu-user)

@@ -113,8 +113,8 @@ std::string paper_report_markdown(const PaperReportInput& in) {
   s += "\n### Table 3 — polynomial path, RMS over 0 ≤ t ≤ 17 s (paper mode)\n\n" + comparison_table(in, "paper-poly");
   s += "\n### Table 5 — sine path, RMS over 0 ≤ t ≤ 40 s (paper mode)\n\n" + comparison_table(in, "paper-sine");
 
-  s += "\n### Every run\n\nRMS over each scenario's window; peak |F1| [N] and |F2| [N m] of the controller's output; "
-       "firmware mode at the scenario's rate with its motor limits; lowest stable rate from the sweep "
+  s += "\n### Every run\n\nRMS over each scenario's window; peak |F1| [N] and |F2| [N m] given to the robot (paper mode: the "
+       "controller's output; firmware mode: as allocated within the drives' envelope); firmware mode at the scenario's rate with its motor limits; lowest stable rate from the sweep "
        "(10 kHz / N down to 10 Hz, firmware mode over the bus without the motor envelope; the wire's ranges still "
        "apply) with the RMS errors at that rate.\n\n";
   s += "| scenario | controller | paper: RMS p̃x, p̃y, p̃θ | paper: peak |F1|, |F2| | firmware: RMS p̃x, p̃y, p̃θ | "

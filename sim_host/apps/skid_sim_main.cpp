@@ -115,10 +115,10 @@ void print_result(const skid::sim::NamedRun& r) {
   if (r.mode == Mode::kFirmware)
     std::printf("%-41s reference time reached %.2f s (lag %.2f s, largest %.2f s)  RMS |z - z_r(t)| %.4f m  "
                 "path RMS %.4f m (max %.3f m)  saturated %.2f s  peak torque %.1f N m  max |omega| %.2f rad/s  "
-                "max wheel speed %.2f rad/s\n",
+                "max wheel speed %.2f rad/s  peak demand |F1| %.1f N  |F2| %.1f N m\n",
                 "", x.s_end_s, x.lag_end_s, x.max_lag_s, std::hypot(x.rms[0], x.rms[1]), x.path_rms_m,
                 x.max_path_distance_m, x.saturated_s, x.peak_torque_nm, x.max_abs_omega_radps,
-                x.max_wheel_speed_radps);
+                x.max_wheel_speed_radps, x.peak_demand_F1_n, x.peak_demand_F2_nm);
 }
 
 int run_plot(const std::string& out_dir, const std::vector<std::string>& csv_stems, const char* what) {

@@ -46,9 +46,13 @@ class RunBookkeeping {
     return true;
   }
 
-  void control(const control::ControlOutput<double>& out) {
-    r_.peak_abs_F1_n = std::max(r_.peak_abs_F1_n, std::fabs(out.u[0]));
-    r_.peak_abs_F2_nm = std::max(r_.peak_abs_F2_nm, std::fabs(out.u[1]));
+  /// One control step: the controller's output and the (F1, F2) the allocation gave for it (paper mode:
+  /// the output itself).
+  void control(const control::ControlOutput<double>& out, const Input& u_achieved) {
+    r_.peak_abs_F1_n = std::max(r_.peak_abs_F1_n, std::fabs(u_achieved[0]));
+    r_.peak_abs_F2_nm = std::max(r_.peak_abs_F2_nm, std::fabs(u_achieved[1]));
+    r_.peak_demand_F1_n = std::max(r_.peak_demand_F1_n, std::fabs(out.u[0]));
+    r_.peak_demand_F2_nm = std::max(r_.peak_demand_F2_nm, std::fabs(out.u[1]));
     ++r_.status_counts[static_cast<int>(out.status)];
   }
 
@@ -114,7 +118,7 @@ RunResult run_paper(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
     Ctrl::State dc1 = Ctrl::State::Zero();
     const auto out1 = ctrl.evaluate(ref1, x, xc, &dc1);
     const Eigen::Vector3d pt = pose_error(vehicle, x, ref1);
-    book.control(out1);
+    book.control(out1, out1.u);
     if (obs != nullptr && i % log_every == 0) {
       RunSample s;
       s.t_s = t;
@@ -182,7 +186,7 @@ class FirmwareRunMerge final : public app::CycleObserver, public emu::PlantObser
   }
   void on_cycle(const app::CycleRecord& r) override {
     if (!r.final) {
-      book_.control(r.control);
+      book_.control(r.control, r.u_achieved);
       if (r.limits.any()) ++saturated_cycles_;
     }
     s_end_s_ = r.s_s;

@@ -54,8 +54,10 @@ struct RunResult {
   std::string failure;          ///< when and why, if not completed
   double rms[3] = {0, 0, 0};    ///< RMS of p_tilde_x, p_tilde_y, p_tilde_theta over the window
   double rms_window_covered_s = 0;
-  double peak_abs_F1_n = 0;
-  double peak_abs_F2_nm = 0;
+  double peak_abs_F1_n = 0;      ///< largest |F1| the robot was given (firmware mode: as allocated) [N]
+  double peak_abs_F2_nm = 0;     ///< largest |F2| likewise [N m]
+  double peak_demand_F1_n = 0;   ///< largest |F1| the controller asked for (paper mode: the same) [N]
+  double peak_demand_F2_nm = 0;  ///< largest |F2| it asked for [N m]
   std::uint64_t status_counts[control::kControlStatusCount] = {};  ///< by control::ControlStatus
   // Firmware mode (docs/envelope.md); in paper mode s_end = t_end and the rest zero.
   double s_end_s = 0;                ///< reference time reached at the end of the run [s]

@@ -49,8 +49,8 @@ void write_control_row(File& f, double t_s, const trajectory::ReferenceSample<do
 
 void ControlLog::on_cycle(const app::CycleRecord& r) {
   if (!r.final) {
-    peak_F1_ = std::max(peak_F1_, std::fabs(r.control.u[0]));
-    peak_F2_ = std::max(peak_F2_, std::fabs(r.control.u[1]));
+    peak_F1_ = std::max(peak_F1_, std::fabs(r.u_achieved[0]));
+    peak_F2_ = std::max(peak_F2_, std::fabs(r.u_achieved[1]));
   }
   if (r.k % log_every_ != 0 && !r.stop) return;  // every n-th cycle, and the final record of a run stopped early
   const Eigen::Vector3d pt_measured = model::point_pose(vehicle_, r.measured) - r.ref.p;  // eq. (8)

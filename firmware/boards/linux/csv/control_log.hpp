@@ -35,7 +35,8 @@ void write_control_row(File& f, double t_s, const trajectory::ReferenceSample<do
                        const control::ControlOutput<double>& c, const model::WheelTorques<double>& torque_command,
                        const EnvelopeColumns& envelope);
 
-/// Writes every log_every-th cycle of a control node and keeps the peaks of |F1|, |F2|.
+/// Writes every log_every-th cycle of a control node and keeps the peaks of |F1|, |F2| as allocated (what the
+/// drives were given within their envelope, not the controller's demand).
 class ControlLog final : public app::CycleObserver {
  public:
   ControlLog(const model::VehicleParams<double>& vehicle, File& f, std::uint64_t log_every)

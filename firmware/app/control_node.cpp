@@ -564,8 +564,14 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
     cap[w] = startup_.torque_limit_nm(w);  // 0x6072 as written to the drive, with the rated torque it reported
     speed[w] = drive_fb_[w].velocity_radps;
   }
-  const control::Allocation<double> a = control::allocate(
-      vehicle_, control::wheel_bounds(config_.motor, speed, cap), r.control.u[0], r.control.u[1], config_.allocation);
+  // The yaw-rate guard first (control/wheel_allocation.hpp): above the limit no moment that turns faster.
+  const control::YawGuard<double> guard =
+      control::limit_yaw_rate(vehicle_, r.control.u[1], r.measured[5], T_s, config_.allocation);
+  control::Allocation<double> a = control::allocate(
+      vehicle_, control::wheel_bounds(config_.motor, speed, cap), r.control.u[0], guard.F2_nm, config_.allocation);
+  a.u_demanded = r.control.u;
+  a.limits.F2_left = a.limits.F2_left || guard.limits.F2_left;
+  a.limits.F2_right = a.limits.F2_right || guard.limits.F2_right;
   double torque[canopen::kWheelCount];
   for (int w = 0; w < canopen::kWheelCount; ++w) torque[w] = a.torque.nm[w];
   r.u_achieved = a.u;

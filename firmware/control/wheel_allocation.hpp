@@ -43,13 +43,14 @@ template <class S>
 struct AllocationConfig {
   AllocationPriority priority = AllocationPriority::kYaw;
   S thrust_weight_m2 = S(0.1);  ///< w of the weighted mode [m^2]: 1 N of F1 weighs like sqrt(w) N m of F2
+  S max_yaw_rate_radps = S(3.5);  ///< the yaw-rate guard's limit (limit_yaw_rate) [rad/s]
 
   /// The file keys (allocation.*), units and ranges.
   static constexpr const config::ParamTable& params();
   config::ConfigError check() const { return config::check_params(*this); }
 
   template <class T>
-  AllocationConfig<T> cast() const { return {priority, T(thrust_weight_m2)}; }
+  AllocationConfig<T> cast() const { return {priority, T(thrust_weight_m2), T(max_yaw_rate_radps)}; }
 };
 
 template <class S>
@@ -59,6 +60,9 @@ inline constexpr config::Param kAllocationParams[] = {
         "which input is kept when both cannot be met: the yaw moment F2 (yaw), F1 (thrust), or a weighted fit"),
     config::number<&AllocationConfig<S>::thrust_weight_m2>(
         "thrust_weight_m2", "m^2", "[1e-6, 1e6]", "w of the weighted fit w (F1 - F1d)^2 + (F2 - F2d)^2 (priority: weighted)"),
+    config::number<&AllocationConfig<S>::max_yaw_rate_radps>(
+        "max_yaw_rate_radps", "rad/s", "[0.1, 100]",
+        "yaw-rate guard: above it no yaw moment that would turn the robot faster (it brakes the excess)"),
 };
 
 template <class S>
@@ -145,6 +149,40 @@ math::Vec2<S> inputs_of(const model::VehicleParams<S>& p, S left_n, S right_n) {
   math::Vec2<S> u;
   model::side_forces_to_inputs(p, model::SideForces<S>{left_n, right_n}, u[0], u[1]);
   return u;
+}
+
+/// The yaw-rate guard: F2d as the allocation may take it at the measured yaw rate omega, and the direction it
+/// cut. Within |omega| <= limit the demand passes unchanged. Above it no yaw moment that turns the robot faster
+/// is given: F2 is at most the moment that brings the excess back within one period, -J (omega - limit) / T
+/// (with the yaw dynamics J omega_dot = F2 - M_r of (4), the resisting moment M_r only helps), and the cut
+/// direction is flagged like a saturation, so that the controllers' anti-windup and the governor see it. The
+/// laws assume any yaw rate is fine; a controller asking for moment at low speed (DFL's 1 / vx near its floor)
+/// would otherwise spin the robot up with all the moment the drives have. Mirrored for omega < -limit.
+template <class S>
+struct YawGuard {
+  S F2_nm;
+  LimitFlags limits;
+};
+
+template <class S>
+YawGuard<S> limit_yaw_rate(const model::VehicleParams<S>& p, S F2d_nm, S omega_radps, S period_s,
+                           const AllocationConfig<S>& config) {
+  YawGuard<S> g{F2d_nm, LimitFlags{}};
+  const S limit = config.max_yaw_rate_radps;
+  if (omega_radps > limit) {
+    const S cap = -p.inertia_kgm2 * (omega_radps - limit) / period_s;
+    if (F2d_nm > cap) {
+      g.F2_nm = cap;
+      g.limits.F2_left = true;
+    }
+  } else if (omega_radps < -limit) {
+    const S cap = p.inertia_kgm2 * (-limit - omega_radps) / period_s;
+    if (F2d_nm < cap) {
+      g.F2_nm = cap;
+      g.limits.F2_right = true;
+    }
+  }
+  return g;
 }
 
 /// The allocation of (F1d, F2d) within the bounds (see the file comment).

@@ -242,3 +242,37 @@ TEST(WheelAllocation, FixedPointAgreesWithDoubleAndDoesNotOverflowOnHugeDemands)
     }
   }
 }
+
+TEST(WheelAllocation, YawRateGuardPassesWithinTheLimitAndBrakesTheExcessInOnePeriod) {
+  AllocationConfig<double> c;
+  c.max_yaw_rate_radps = 3.5;
+  const double J = kVehicle.inertia_kgm2, T = 0.002;
+  // Within the limit, either direction of the moment, the demand passes untouched.
+  for (double omega : {-3.5, -1.0, 0.0, 2.0, 3.5})
+    for (double F2d : {-5e4, -100.0, 0.0, 100.0, 5e4}) {
+      const control::YawGuard<double> g = control::limit_yaw_rate(kVehicle, F2d, omega, T, c);
+      DOUBLES_EQUAL(F2d, g.F2_nm, 0);
+      CHECK_FALSE(g.limits.any());
+    }
+  // Above it: at most -J (omega - limit) / T, the moment that removes the excess over one period (hand value:
+  // 20 kg m^2 * 0.1 rad/s / 2 ms = 1000 N m of braking); a demand that brakes harder passes.
+  control::YawGuard<double> g = control::limit_yaw_rate(kVehicle, 630.0, 3.6, T, c);
+  DOUBLES_EQUAL(-J * 0.1 / T, g.F2_nm, 1e-9);
+  DOUBLES_EQUAL(-1000.0, g.F2_nm, 1e-9);
+  CHECK_TRUE(g.limits.F2_left);
+  CHECK_FALSE(g.limits.F2_right || g.limits.F1());
+  g = control::limit_yaw_rate(kVehicle, -2000.0, 3.6, T, c);
+  DOUBLES_EQUAL(-2000.0, g.F2_nm, 0);
+  CHECK_FALSE(g.limits.any());
+  // Mirrored below -limit.
+  g = control::limit_yaw_rate(kVehicle, -630.0, -3.6, T, c);
+  DOUBLES_EQUAL(1000.0, g.F2_nm, 1e-9);
+  CHECK_TRUE(g.limits.F2_right);
+  CHECK_FALSE(g.limits.F2_left);
+  // On the yaw dynamics J omega_dot = F2 - M_r (4) with M_r >= 0 resisting, one period with the guarded moment
+  // ends at or below the limit.
+  for (double omega : {3.51, 4.0, 6.0, 10.0}) {
+    const double F2 = control::limit_yaw_rate(kVehicle, 1e6, omega, T, c).F2_nm;
+    for (double Mr : {0.0, 50.0, 400.0}) CHECK(omega + T * (F2 - Mr) / J <= 3.5 + 1e-12);
+  }
+}

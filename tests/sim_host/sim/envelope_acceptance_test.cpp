@@ -54,12 +54,12 @@ void check_within_free_run(const sim::Scenario& sc, const Kinds& kinds) {
   }
 }
 
-/// The paper's references with the default motors: bounded, no spin (unless spin_ok), within the top speed.
-sim::RunResult check_bounded(const sim::Scenario& sc, control::ControllerKind kind, bool spin_ok = false) {
+/// The paper's references with the default motors: bounded, no spin, within the top speed.
+sim::RunResult check_bounded(const sim::Scenario& sc, control::ControllerKind kind) {
   const sim::RunResult r = firmware_run(sc, kind);
   const std::string what = std::string(sc.robot.name) + " " + control::to_string(kind);
   CHECK_TEXT(r.completed, (what + ": " + r.failure).c_str());
-  if (!spin_ok) CHECK_TEXT(r.max_abs_omega_radps <= 4.0, what.c_str());
+  CHECK_TEXT(r.max_abs_omega_radps <= 4.0, what.c_str());
   CHECK_TEXT(r.max_wheel_speed_radps <= sc.robot.motor.no_load_speed_radps, what.c_str());
   return r;
 }
@@ -74,9 +74,7 @@ TEST(EnvelopeAcceptance, FeasibleScenariosTrackAsWithoutMotorLimits) {
 }
 
 TEST(EnvelopeAcceptance, FeasibleReferencesOfOtherSpeedsAndFriction) {
-  // The slowed polynomial driven at 1.5 m/s along X (a flatter curve) on mu = 0.5. The DFL is not held to it:
-  // with the yaw moment first its F2 demands (tens of kN m at a small vx) saturate from 5.5 s on and it ends at
-  // 1.65 m against 0.50 m without motor limits (0.53 m with allocation.priority: thrust), docs/envelope.md.
+  // The slowed polynomial driven at 1.5 m/s along X (a flatter curve) on mu = 0.5.
   sim::Scenario fast = builtin("atrv2-poly");
   fast.robot.trajectory.polynomial.x_coeffs[1] = 1.5;
   fast.robot.duration_s = 25;
@@ -84,8 +82,7 @@ TEST(EnvelopeAcceptance, FeasibleReferencesOfOtherSpeedsAndFriction) {
   fast.metrics.path_window_s = {3, 25};
   fast.terrain.mu = 0.5;
   CHECK_TRUE(sim::check_reference(fast).feasible());
-  const control::ControllerKind kinds[] = {control::ControllerKind::kIol, control::ControllerKind::kBackstepping};
-  check_within_free_run(fast, kinds);
+  check_within_free_run(fast, kAll);
 }
 
 TEST(EnvelopeAcceptance, PaperPolynomialIsBoundedAndFollowsThePath) {
@@ -108,10 +105,9 @@ TEST(EnvelopeAcceptance, PapersOtherReferencesStayBounded) {
   // With the heading as written the circles ask for sideways motion: bounded and no spin is what counts.
   for (const char* name : {"paper-circle-w1", "paper-circle-w2", "paper-circle-w3"})
     for (control::ControllerKind kind : kAll) (void)check_bounded(builtin(name), kind);
-  // paper-sine: the DFL reaches |omega| = 4.9 rad/s on the mu = 1.8 stretch (bounded, no divergence stop, but a
-  // yaw transient beyond the 4 rad/s promise: docs/envelope.md); the other two stay below.
-  const sim::Scenario sine = builtin("paper-sine");
-  for (control::ControllerKind kind : kAll) (void)check_bounded(sine, kind, kind == control::ControllerKind::kDfl);
+  // paper-sine: without the yaw-rate guard (allocation.max_yaw_rate_radps) the DFL reached |omega| = 4.9 rad/s
+  // on the mu = 1.8 stretch; with it every controller stays below 4.
+  for (control::ControllerKind kind : kAll) (void)check_bounded(builtin("paper-sine"), kind);
 }
 
 TEST(EnvelopeAcceptance, BumpStaysBounded) {

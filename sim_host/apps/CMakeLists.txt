@@ -9,7 +9,7 @@ target_link_libraries(skid-sim PRIVATE skid_apps_common skid_sweep skid_cli_opti
 
 # Host generator of the MPS2 images' replay data (firmware/boards/mps2 builds it in a nested host build).
 add_executable(skid-replay-recorder replay_recorder.cpp)
-target_link_libraries(skid-replay-recorder PRIVATE skid_sim skid_warnings)
+target_link_libraries(skid-replay-recorder PRIVATE skid_sim skid_cli_options skid_warnings)
 
 # skid-plant: the emulated robot on a SocketCAN interface (host-in-the-loop against skid-fw).
 add_executable(skid-plant skid_plant_main.cpp)

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_options.hpp"
 #include "control/dfl_controller.hpp"
 #include "control/iol_controller.hpp"
 #include "math/fixed/q31_32.hpp"
@@ -217,9 +218,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
-  const long samples = argc >= 4 ? std::strtol(argv[3], nullptr, 10) : 340;
+  long samples = 340;
+  try {
+    if (argc >= 4) samples = skid::cli::integer_option("SAMPLES", argv[3], 1, 10000000);
+  } catch (const skid::cli::OptionError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
   const long steps = std::lround(sc.robot.duration_s / sc.timing.substep_s);
-  if (samples <= 0 || steps % samples != 0) {
+  if (steps % samples != 0) {
     std::fprintf(stderr, "SAMPLES must divide %ld substeps of %g s\n", steps, sc.timing.substep_s);
     return 2;
   }

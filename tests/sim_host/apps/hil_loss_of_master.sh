@@ -26,10 +26,9 @@ cleanup() {
 trap cleanup EXIT
 name=$(sed -n 's/^name: *//p' "$src")
 scenario="$work/$name.yaml"
-sed -e "s/^duration_s:.*/duration_s: 60/" -e "s/rate_hz: [0-9.e+]*/rate_hz: $rate/" -e "s/rms_window_s: *\[[^]]*\]/rms_window_s: [0, 60]/" "$src" > "$scenario"
+hil_scenario "$src" "$scenario" 60 "$rate"
 robot="$work/$name.robot.yaml"
-"$sim" robot-config "$scenario" --out "$robot"
-sed -i -e "s/^  master_heartbeat_timeout_ms:.*/  master_heartbeat_timeout_ms: $consumer_ms/" "$robot"
+hil_realtime_robot_file "$sim" "$scenario" "$robot" "$consumer_ms"
 mkdir -p "$work/out"
 ready="$work/ready"
 # skid-plant gives up on a silent bus only well after the drives' consumer time has run out (else it may exit

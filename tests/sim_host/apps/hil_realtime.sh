@@ -12,14 +12,14 @@
 set -euo pipefail
 sim=$1 fw=$2 plant=$3 src=$4 controller=$5 duration=$6 rate=$7
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/hil_common.sh"
 work=$(mktemp -d "${TMPDIR:-/tmp}/hil_rt.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 name=$(sed -n 's/^name: *//p' "$src")
 scenario="$work/$name.yaml"
-sed -e "s/^duration_s:.*/duration_s: $duration/" -e "s/rate_hz: [0-9.e+]*/rate_hz: $rate/" -e "s/rms_window_s: *\[[^]]*\]/rms_window_s: [0, $duration]/" "$src" > "$scenario"
+hil_scenario "$src" "$scenario" "$duration" "$rate"
 robot="$work/$name.robot.yaml"
-"$sim" robot-config "$scenario" --out "$robot"
-sed -i -e "s/^  master_heartbeat_timeout_ms:.*/  master_heartbeat_timeout_ms: 2000/" -e "s/^  stop_timeout_ms:.*/  stop_timeout_ms: 10000/" "$robot"
+hil_realtime_robot_file "$sim" "$scenario" "$robot" 2000
 PLANT_OPTS=--realtime "$here/hil_pair.sh" "$fw" "$plant" "$scenario" "$robot" "$controller" "$work/rt" --mode realtime --max-missing 1000 --heartbeat-timeout-ms 5000 | tee "$work/out.txt"
 grep -q "skid-fw: finished" "$work/out.txt"
 grep -q "SYNC period jitter .*p99" "$work/out.txt"

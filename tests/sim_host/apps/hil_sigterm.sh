@@ -19,7 +19,7 @@ cleanup() {
 trap cleanup EXIT
 name=$(sed -n 's/^name: *//p' "$src")
 scenario="$work/$name.yaml"
-sed -e "s/^duration_s:.*/duration_s: 60/" -e "s/rms_window_s: *\[[^]]*\]/rms_window_s: [0, 60]/" "$src" > "$scenario"
+hil_scenario "$src" "$scenario" 60
 robot="$work/$name.robot.yaml"
 "$sim" robot-config "$scenario" --out "$robot"
 mkdir -p "$work/out"

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 
 #include "app/robot_config.hpp"
 #include "config/param_table.hpp"
@@ -43,25 +44,26 @@ struct PlantParams {
   AdaptiveTolerance tolerance() const { return {rel_tol, abs_tol}; }
 };
 
-/// plant.vehicle: the entries of model::VehicleParams the plant's dynamics use, defaults written as the robot's;
-/// the intervals are those of vehicle.* (model/vehicle_params.hpp), where their reasons are written.
+namespace detail {
+/// vehicle.*'s entry `key` (model/vehicle_params.hpp: its interval, unit and the reasons written there), with the
+/// docs' default `default_text`: plant.vehicle.* takes each bound from the one place it is written.
+consteval config::Param vehicle_entry(std::string_view key, const char* default_text) {
+  for (const config::Param& p : model::kVehicleParams<double>)
+    if (std::string_view(p.key) == key) return p.with_default_text(default_text);
+  throw "no such entry of vehicle.*";  // a compile-time error: consteval
+}
+}  // namespace detail
+
+/// plant.vehicle: the entries of model::VehicleParams the plant's dynamics use (not d0_m, where the controlled
+/// point is), defaults written as the robot's.
 inline constexpr config::Param kPlantVehicleParams[] = {
-    config::number<&model::VehicleParams<double>::a_m>("a_m", "m", "[0.01, 10]", "distance a from G to the front axle")
-        .with_default_text("vehicle.a_m"),
-    config::number<&model::VehicleParams<double>::b_m>("b_m", "m", "[0.01, 10]", "distance b from G to the rear axle")
-        .with_default_text("vehicle.b_m"),
-    config::number<&model::VehicleParams<double>::tau_m>("tau_m", "m", "[0.01, 10]", "half track width tau")
-        .with_default_text("vehicle.tau_m"),
-    config::number<&model::VehicleParams<double>::wheel_radius_m>("wheel_radius_m", "m", "[0.01, 5]", "wheel radius r")
-        .with_default_text("vehicle.wheel_radius_m"),
-    config::number<&model::VehicleParams<double>::mass_kg>("mass_kg", "kg", "[0.1, 1e5]", "mass m")
-        .with_default_text("vehicle.mass_kg"),
-    config::number<&model::VehicleParams<double>::inertia_kgm2>("inertia_kgm2", "kg m^2", "[1e-3, 1e6]",
-                                                               "moment of inertia J about G")
-        .with_default_text("vehicle.inertia_kgm2"),
-    config::number<&model::VehicleParams<double>::gravity_mps2>("gravity_mps2", "m/s^2", "[0.1, 100]",
-                                                               "gravitational acceleration g")
-        .with_default_text("vehicle.gravity_mps2"),
+    detail::vehicle_entry("a_m", "vehicle.a_m"),
+    detail::vehicle_entry("b_m", "vehicle.b_m"),
+    detail::vehicle_entry("tau_m", "vehicle.tau_m"),
+    detail::vehicle_entry("wheel_radius_m", "vehicle.wheel_radius_m"),
+    detail::vehicle_entry("mass_kg", "vehicle.mass_kg"),
+    detail::vehicle_entry("inertia_kgm2", "vehicle.inertia_kgm2"),
+    detail::vehicle_entry("gravity_mps2", "vehicle.gravity_mps2"),
 };
 inline constexpr config::ParamTable kPlantVehicleTable{kPlantVehicleParams};
 

@@ -21,10 +21,18 @@ config::ConfigError ControlNodeConfig::check() const {
   if (period_us == 0) return {"period_us", "> 0"};
   if (feedback_deadline_us == 0 || feedback_deadline_us > period_us) return {"feedback_deadline_us", "1..period_us"};
   if (max_missing_cycles == 0) return {"max_missing_cycles", ">= 1"};
+  if (!(max_tracking_error_m > 0.0) || !finite(max_tracking_error_m)) return {"max_tracking_error_m", "finite, > 0"};
   if (const config::ConfigError m = motor.check(); !m.ok()) return m;
   if (const config::ConfigError a = allocation.check(); !a.ok()) return a;
   if (const config::ConfigError g = governor.check(); !g.ok()) return g;
   if (stop_timeout_us == 0) return {"stop_timeout_us", "> 0"};
+  if (!(braking.decel_mps2 > 0.0) || !finite(braking.decel_mps2)) return {"braking.decel_mps2", "finite, > 0"};
+  if (!(braking.yaw_decel_radps2 > 0.0) || !finite(braking.yaw_decel_radps2))
+    return {"braking.yaw_decel_radps2", "finite, > 0"};
+  if (!(braking.standstill_mps > 0.0) || !finite(braking.standstill_mps)) return {"braking.standstill_mps", "finite, > 0"};
+  if (!(braking.standstill_radps > 0.0) || !finite(braking.standstill_radps))
+    return {"braking.standstill_radps", "finite, > 0"};
+  if (decel_timeout_us == 0) return {"decel_timeout_us", "> 0"};
   return {};
 }
 
@@ -82,7 +90,12 @@ ControlNode::ControlNode(const ControlNodeConfig& config, const model::VehiclePa
   governor_.init(config_.governor, config_.governor_envelope, trajectory_.get(),
                  static_cast<double>(config_.cycles) * period_s, period_s);
   master_heartbeat_.configure(l.master_node, l.master_heartbeat_ms);
-  supervisor_.configure(config_.max_missing_cycles);
+  SupervisionLimits limits;
+  limits.max_missing_cycles = config_.max_missing_cycles;
+  limits.max_tracking_error_m = config_.max_tracking_error_m;
+  limits.tracking_error_cycles = config_.tracking_error_cycles;
+  limits.saturation_cycles = config_.saturation_cycles;
+  supervisor_.configure(limits);
 }
 
 void ControlNode::start(std::uint64_t now_us) {
@@ -218,12 +231,22 @@ void ControlNode::follow_supervisor(std::uint64_t now_us) {
   if (supervisor_.state() != SupervisorState::kStopping) return;
   if (phase_ != NodePhase::kStopping) {
     phase_ = NodePhase::kStopping;
-    stop_.begin(supervisor_.stop_reaction(), drives_that_may_apply_torque(), now_us, config_.stop_timeout_us,
-                config_.startup.controlword_retry_us);
-    send_zero_targets(hal::kNoTxDeadline);
-    // The period in progress is complete once the drives heard in the previous one have reported.
-    const std::uint8_t awaited = static_cast<std::uint8_t>(heard_prev_ & stop_.watched());
-    cycle_done_ = sync_number_ == 0 || (feedback_ & awaited) == awaited;
+    const std::uint8_t watch = drives_that_may_apply_torque();
+    // A controlled stop of a running robot whose drives may apply torque brakes it first.
+    const bool brake = running_ && watch != 0 && supervisor_.stop_reaction() == Reaction::kControlledStop &&
+                       sync_.running();
+    stop_.begin(supervisor_.stop_reaction(), watch, now_us, config_.stop_timeout_us,
+                config_.startup.controlword_retry_us, brake ? config_.decel_timeout_us : 0);
+    if (stop_.decelerating()) {
+      brake_step(now_us);  // from the latest feedback; the next ones follow at each complete feedback
+    } else {
+      send_zero_targets(hal::kNoTxDeadline);
+    }
+    if (!stop_.decelerating()) {
+      // The period in progress is complete once the drives heard in the previous one have reported.
+      const std::uint8_t awaited = static_cast<std::uint8_t>(heard_prev_ & stop_.watched());
+      cycle_done_ = sync_number_ == 0 || (feedback_ & awaited) == awaited;
+    }
   } else {
     stop_.escalate(supervisor_.stop_reaction(), now_us);
   }
@@ -283,6 +306,61 @@ bool ControlNode::send_targets(const std::int16_t permille[canopen::kWheelCount]
 void ControlNode::send_zero_targets(std::uint64_t tx_deadline_us) {
   const std::int16_t zero[canopen::kWheelCount] = {0, 0, 0, 0};
   send_targets(zero, tx_deadline_us, nullptr);
+}
+
+control::Allocation<double> ControlNode::allocate_torques(double F1_n, double F2_nm) const {
+  double speed[canopen::kWheelCount], cap[canopen::kWheelCount];
+  for (int w = 0; w < canopen::kWheelCount; ++w) {
+    cap[w] = startup_.torque_limit_nm(w);  // 0x6072 as written to the drive, with the rated torque it reported
+    speed[w] = drive_fb_[w].velocity_radps;
+  }
+  return control::allocate(vehicle_, control::wheel_bounds(config_.motor, speed, cap), F1_n, F2_nm,
+                           config_.allocation);
+}
+
+void ControlNode::to_permille(const control::Allocation<double>& a, std::int16_t permille[canopen::kWheelCount],
+                              bool* saturated) const {
+  for (int w = 0; w < canopen::kWheelCount; ++w)
+    permille[w] = canopen::torque_to_permille(a.torque.nm[w], startup_.rated_torque_nm(w), saturated);
+}
+
+void ControlNode::brake_step(std::uint64_t now_us) {
+  if (control::at_standstill(config_.braking, loc_.vx_mps, loc_.omega_radps)) {
+    send_zero_targets(hal::kNoTxDeadline);
+    stop_.standstill_reached(now_us);
+    return;
+  }
+  const double T_s = static_cast<double>(config_.period_us) * 1e-6;
+  const math::Vec2<double> u = control::braking_demand(vehicle_, config_.braking, loc_.vx_mps, loc_.omega_radps, T_s);
+  std::int16_t permille[canopen::kWheelCount];
+  to_permille(allocate_torques(u[0], u[1]), permille, nullptr);
+  send_targets(permille, sync_.next_due_us(), nullptr);  // stale once the next SYNC is due
+  ++counters_.braking_cycles;
+}
+
+void ControlNode::on_braking_feedback(const hal::CanFrame& frame, bool drive_feedback, int wheel,
+                                      const canopen::DriveFeedback& fb, std::uint64_t now_us) {
+  if (drive_feedback) {
+    drive_fb_[wheel] = fb;
+    feedback_ = static_cast<std::uint8_t>(feedback_ | (1u << wheel));
+    stop_.on_statusword(wheel, fb.statusword);
+    if (canopen::decode_statusword(fb.statusword) != canopen::Cia402State::kOperationEnabled) {
+      report(FaultCode::kDriveLeftOperationEnabled, config_.startup.layout.drive_node[wheel], fb.statusword, 0, now_us);
+      step_stop(now_us);
+      return;
+    }
+  } else if (canopen::decode_localization_pose(config_.startup.layout, frame, loc_)) {
+    feedback_ |= feedback_bit::kLocalizationPose;
+  } else if (canopen::decode_localization_twist(config_.startup.layout, frame, loc_, &theta_bam_)) {
+    feedback_ |= feedback_bit::kLocalizationTwist;
+  } else {
+    return;
+  }
+  if (feedback_ != feedback_bit::kComplete) return;
+  cycle_done_ = true;
+  supervisor_.cycle_complete();
+  brake_step(now_us);
+  step_stop(now_us);
 }
 
 // ---- frames and time --------------------------------------------------------------------------------
@@ -362,6 +440,11 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
     if (startup_.operational()) supervisor_.startup_complete(now_us);
   }
 
+  if (phase_ == NodePhase::kStopping && stop_.decelerating() && sync_number_ > 0 && !cycle_done_) {
+    on_braking_feedback(frame, drive_feedback, wheel, fb, now_us);
+    report_refused(now_us);
+    return;
+  }
   if (phase_ == NodePhase::kStopping) {
     if (drive_feedback && sync_number_ > 0) {
       feedback_ = static_cast<std::uint8_t>(feedback_ | (1u << wheel));
@@ -481,6 +564,13 @@ void ControlNode::send_sync(std::uint64_t now_us) {
         follow_supervisor(now_us);
       }
       if (!active()) return;
+    } else if (!cycle_done_ && stop_.decelerating()) {
+      // The braking needs the feedback as the control cycles do: missing it max_missing_cycles in a row is
+      // kFeedbackMissing, which turns the stop into a quick stop.
+      ++counters_.missing_feedback;
+      supervisor_.cycle_missing(static_cast<std::uint32_t>(feedback_bit::kComplete & ~feedback_), now_us);
+      follow_supervisor(now_us);
+      if (!active()) return;
     }
   }
   if (sync_.process(now_us, tx_) == 0) return;
@@ -499,7 +589,9 @@ void ControlNode::send_sync(std::uint64_t now_us) {
       follow_supervisor(now_us);
     }
   }
-  if (phase_ == NodePhase::kStopping) {
+  if (phase_ == NodePhase::kStopping && stop_.decelerating()) {
+    cycle_done_ = false;  // the braking targets follow the period's complete feedback (on_braking_feedback)
+  } else if (phase_ == NodePhase::kStopping) {
     // Zero targets every period (they keep the drives' target deadline fed while they stop), and the period
     // is complete once the drives still watched that reported in the last one have reported.
     send_zero_targets(hal::kNoTxDeadline);
@@ -538,6 +630,9 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
     r.ref = trajectory_.sample(r.t_s);
   }
   supervisor_.set_cycle(r.k);
+  // The tracking error the supervisor judges: against the reference the controller is given (with the
+  // governor, p_r(s): the lag t - s is the governor's deliberate slowing, not an error of the loop).
+  r.tracking_error_m = (model::point_pose(vehicle_, r.measured).head<2>() - r.ref.p.head<2>()).norm();
 
   if (r.k >= config_.cycles || stop_requested_) {
     r.final = true;
@@ -558,16 +653,7 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
   }
 
   // u -> wheel torques within the envelope at the reported wheel speeds and 0x6072 (eq. 9).
-  double rated[canopen::kWheelCount], speed[canopen::kWheelCount], cap[canopen::kWheelCount];
-  for (int w = 0; w < canopen::kWheelCount; ++w) {
-    rated[w] = startup_.rated_torque_nm(w);
-    cap[w] = startup_.torque_limit_nm(w);  // 0x6072 as written to the drive, with the rated torque it reported
-    speed[w] = drive_fb_[w].velocity_radps;
-  }
-  const control::Allocation<double> a = control::allocate(
-      vehicle_, control::wheel_bounds(config_.motor, speed, cap), r.control.u[0], r.control.u[1], config_.allocation);
-  double torque[canopen::kWheelCount];
-  for (int w = 0; w < canopen::kWheelCount; ++w) torque[w] = a.torque.nm[w];
+  const control::Allocation<double> a = allocate_torques(r.control.u[0], r.control.u[1]);
   r.u_achieved = a.u;
   r.limits = a.limits;
   r.torque_clamped = a.limits.any();
@@ -577,16 +663,17 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
   actuation_.u_achieved = a.u;
   actuation_.limits = a.limits;
   std::int16_t permille[canopen::kWheelCount];
-  for (int w = 0; w < canopen::kWheelCount; ++w)
-    permille[w] = canopen::torque_to_permille(torque[w], rated[w], &r.torque_saturated);
+  to_permille(a, permille, &r.torque_saturated);
   hal::CanFrame f;
   const bool queued = send_targets(permille, sync_.next_due_us(), &f);  // stale once the next SYNC is due
   ++counters_.targets_sent;
   last_targets_us_ = now_us;
   canopen::decode_torque_targets_raw(layout, f, permille);
-  for (int w = 0; w < canopen::kWheelCount; ++w) r.torque_command.nm[w] = canopen::permille_to_torque(permille[w], rated[w]);
+  for (int w = 0; w < canopen::kWheelCount; ++w)
+    r.torque_command.nm[w] = canopen::permille_to_torque(permille[w], startup_.rated_torque_nm(w));
   if (observer_ != nullptr) observer_->on_cycle(r);
   supervisor_.targets_offered(queued, now_us);
+  supervisor_.tracking(r.tracking_error_m, a.limits.bits(), now_us);
   follow_supervisor(now_us);
 }
 

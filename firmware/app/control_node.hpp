@@ -24,7 +24,9 @@
 //     running so that they report), NMT stop;
 //   - after `cycles` periods logs the final state (controller evaluated, not stepped) and stops the robot
 //     with a controlled stop, as it does on request_stop() (the signal handlers of skid-fw), logging the
-//     final state at the next complete feedback.
+//     final state at the next complete feedback. A controlled stop of a running robot first brakes it: at
+//     every complete feedback the braking demand of control/braking.hpp, allocated like u, until standstill
+//     (or the deceleration bound), then the drive command and the wait as for a quick stop.
 // Lock-step hosts advance simulated time only while awaiting() is false (docs/timing.md).
 //
 // Scalar type: the node works in double (the bus codecs of canopen/robot_bus_layout.hpp are double);
@@ -47,6 +49,7 @@
 #include "canopen/startup_sequencer.hpp"
 #include "config/config_error.hpp"
 #include "control/actuation.hpp"
+#include "control/braking.hpp"
 #include "control/reference_governor.hpp"
 #include "control/tracking_controller.hpp"
 #include "control/wheel_allocation.hpp"
@@ -66,6 +69,12 @@ struct ControlNodeConfig {
   /// Real-time: the cycle's feedback is late when it completes more than this after the SYNC.
   std::uint32_t feedback_deadline_us = 1000;
   std::uint32_t max_missing_cycles = 3;  ///< consecutive cycles without complete feedback -> failed
+  /// The tracking error |z - p_r| (z of section 2.2, p_r the reference the controller was given: the governed
+  /// p_r(s) with the governor on) beyond max_tracking_error_m for tracking_error_cycles in a row, or the
+  /// allocation limiting u for saturation_cycles in a row, is a fault (a controlled stop); 0 cycles: off.
+  double max_tracking_error_m = 1.0;
+  std::uint32_t tracking_error_cycles = 0;
+  std::uint32_t saturation_cycles = 0;
   /// The envelope the allocation plans within (besides 0x6072); disabled by default: 0x6072 only.
   model::MotorEnvelope<double> motor = disabled_motor();
   control::AllocationConfig<double> allocation{};  ///< the priority when u_d lies outside the envelope
@@ -74,6 +83,10 @@ struct ControlNodeConfig {
   control::GovernorEnvelope<double> governor_envelope{};  ///< what its feed-forward cap knows of the vehicle
   /// The stop: how long the node waits for the drives to report that they stopped before NMT stop.
   std::uint64_t stop_timeout_us = 500000;
+  /// A controlled stop of a running robot brakes within these limits (control/braking.hpp) ...
+  control::BrakingLimits<double> braking{};
+  /// ... for at most this long, then the drive command follows as for a quick stop.
+  std::uint64_t decel_timeout_us = 3000000;
 
   config::ConfigError check() const;
 
@@ -120,6 +133,7 @@ struct CycleRecord {
   Eigen::Vector2d u_achieved = Eigen::Vector2d::Zero();  ///< (F1, F2) of the allocated torques
   control::LimitFlags limits;  ///< the directions the allocation could not follow
   bool stop = false;              ///< final record of a run stopped before its end (request_stop())
+  double tracking_error_m = 0.0;  ///< |z - p_r| of the measured state against ref (what the supervisor judges)
 };
 
 class CycleObserver {
@@ -145,6 +159,7 @@ struct NodeCounters {
   std::uint64_t short_emcy = 0;        ///< of emcy: frames shorter than 8 bytes
   std::uint64_t sync_skipped = 0;      ///< SYNC periods the loop was too late for (SyncProducer::missed())
   std::uint64_t master_heartbeats = 0; ///< heartbeats the master produced
+  std::uint64_t braking_cycles = 0;    ///< cycles of a controlled stop's deceleration (braking targets sent)
 };
 
 /// The frames the node consumes, as kernel receive filters: boot-up / heartbeat and EMCY of the five nodes,
@@ -232,6 +247,17 @@ class ControlNode {
   bool send_targets(const std::int16_t permille[canopen::kWheelCount], std::uint64_t tx_deadline_us,
                     hal::CanFrame* shared);
   void send_zero_targets(std::uint64_t tx_deadline_us);
+  /// (F1, F2) -> the four wheel torques within the envelope at the drives' reported wheel speeds and 0x6072.
+  control::Allocation<double> allocate_torques(double F1_n, double F2_nm) const;
+  /// The torques in per mille of each drive's rated torque (the target RPDO's unit).
+  void to_permille(const control::Allocation<double>& a, std::int16_t permille[canopen::kWheelCount],
+                   bool* saturated) const;
+  /// One cycle of a controlled stop's deceleration at the current feedback: standstill ends it, otherwise
+  /// the braking targets go out with the next SYNC's deadline.
+  void brake_step(std::uint64_t now_us);
+  /// A feedback frame while decelerating (the cycle's feedback is collected as while running).
+  void on_braking_feedback(const hal::CanFrame& frame, bool drive_feedback, int wheel,
+                           const canopen::DriveFeedback& fb, std::uint64_t now_us);
   std::uint8_t drives_that_may_apply_torque() const;
 
   /// Every frame of the node and of its services goes out through this port; a frame the sink refuses

@@ -47,6 +47,8 @@ enum class FaultCode : std::uint8_t {
   kControllerNonFinite,      ///< detail: control::ControlStatus; u or an input not finite
   kControllerSingular,       ///< IOL: det(K G) of (27) below its threshold, u held at zero
   kControllerVelocityFloor,  ///< DFL: |vx| below its floor, the division regularised
+  kTrackingErrorExceeded,    ///< detail: |z - p_r| [mm] (against the reference the controller was given); aux: cycles
+  kSaturatedTooLong,         ///< detail: control::LimitFlags::bits() of the last cycle; aux: cycles in a row limited
   // ---- the stop
   kStopUnconfirmed,   ///< detail: drives (bit w = wheel w) that did not report the stop within the bound
   kCount
@@ -85,6 +87,8 @@ inline constexpr Reaction kReactionTable[] = {
     Reaction::kQuickStop,       // kControllerNonFinite
     Reaction::kWarn,            // kControllerSingular
     Reaction::kWarn,            // kControllerVelocityFloor
+    Reaction::kControlledStop,  // kTrackingErrorExceeded: the bus and the drives work, the master brakes
+    Reaction::kControlledStop,  // kSaturatedTooLong
     Reaction::kDisableVoltage,  // kStopUnconfirmed
 };
 static_assert(sizeof kReactionTable / sizeof kReactionTable[0] == kFaultCodeCount,

@@ -73,6 +73,17 @@ canopen::RobotBusLayout bus_layout(const RobotConfig& robot) {
   return l;
 }
 
+namespace {
+
+/// A duration as whole control periods, rounded up; 0 stays 0 (off), anything else at least 1.
+std::uint32_t cycles_of(double duration_s, std::uint32_t period_us) {
+  if (!(duration_s > 0.0)) return 0;
+  const double n = std::ceil(duration_s / (static_cast<double>(period_us) * 1e-6) - 1e-9);
+  return n < 1.0 ? 1u : (n > 4294967295.0 ? 0xFFFFFFFFu : static_cast<std::uint32_t>(n));
+}
+
+}  // namespace
+
 ControlNodeConfig control_node_config(const RobotConfig& robot) {
   ControlNodeConfig c;
   c.startup.layout = bus_layout(robot);
@@ -86,11 +97,19 @@ ControlNodeConfig control_node_config(const RobotConfig& robot) {
   const std::uint64_t deadline_ms = target_deadline_ms(robot);
   c.startup.target_deadline_ms = static_cast<std::uint16_t>(deadline_ms > 0xFFFFu ? 0xFFFFu : deadline_ms);
   c.stop_timeout_us = std::uint64_t{robot.supervisor.stop_timeout_ms} * 1000u;
+  c.braking.decel_mps2 = robot.supervisor.stop_decel_mps2;
+  c.braking.yaw_decel_radps2 = robot.supervisor.stop_yaw_decel_radps2;
+  c.braking.standstill_mps = robot.supervisor.standstill_mps;
+  c.braking.standstill_radps = robot.supervisor.standstill_radps;
+  c.decel_timeout_us = std::uint64_t{robot.supervisor.stop_decel_timeout_ms} * 1000u;
   c.period_us = robot.timing.period_us();
   c.cycles = static_cast<std::uint64_t>(std::llround(robot.duration_s / (static_cast<double>(c.period_us) * 1e-6)));
   c.feedback_deadline_us = static_cast<std::uint32_t>(
       std::floor(static_cast<double>(c.period_us) * robot.supervisor.feedback_deadline_periods));
   c.max_missing_cycles = robot.supervisor.max_missing_cycles;
+  c.max_tracking_error_m = robot.supervisor.max_tracking_error_m;
+  c.tracking_error_cycles = cycles_of(robot.supervisor.max_tracking_error_s, c.period_us);
+  c.saturation_cycles = cycles_of(robot.supervisor.max_saturation_s, c.period_us);
   c.motor = robot.motor;
   c.allocation = robot.allocation;
   c.governor = robot.governor;

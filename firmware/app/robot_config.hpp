@@ -87,6 +87,14 @@ struct SupervisorConfig {
   std::uint16_t master_heartbeat_timeout_ms = kDefaultBusLayout.master_heartbeat_timeout_ms;
   int abort_connection_option = canopen::abort_connection::kQuickStop;  ///< 0x6007 of every drive
   std::uint32_t stop_timeout_ms = 500;      ///< the stop: wait this long at most for the drives to report it
+  double stop_decel_mps2 = 1.0;             ///< a controlled stop's longitudinal deceleration limit
+  double stop_yaw_decel_radps2 = 2.0;       ///< a controlled stop's yaw deceleration limit
+  double standstill_mps = 0.02;             ///< a controlled stop brakes until |vx| is below ...
+  double standstill_radps = 0.05;           ///< ... and |omega| below
+  std::uint32_t stop_decel_timeout_ms = 3000;  ///< a controlled stop brakes at most this long
+  double max_tracking_error_m = 2.0;        ///< |z - p_r| beyond this ...
+  double max_tracking_error_s = 0.0;        ///< ... for this long is a fault (0: not supervised)
+  double max_saturation_s = 0.0;            ///< the allocation limiting u this long is a fault (0: not supervised)
 
   static constexpr const config::ParamTable& params();
   config::ConfigError check() const { return config::check_params(*this); }
@@ -211,6 +219,28 @@ inline constexpr config::Param kSupervisorParams[] = {
     config::integer<&SupervisorConfig::stop_timeout_ms>(
         "stop_timeout_ms", "ms", "[1, 60000]",
         "a stop waits at most this long for the drives to report it before the NMT stop"),
+    config::number<&SupervisorConfig::stop_decel_mps2>(
+        "stop_decel_mps2", "m/s^2", "[0.01, 100]",
+        "a controlled stop brakes the robot with at most this deceleration (the terrain's resistance comes on top)"),
+    config::number<&SupervisorConfig::stop_yaw_decel_radps2>(
+        "stop_yaw_decel_radps2", "rad/s^2", "[0.01, 1000]",
+        "a controlled stop brakes the yaw rate with at most this deceleration"),
+    config::number<&SupervisorConfig::standstill_mps>("standstill_mps", "m/s", "[1e-3, 10]",
+                                                      "a controlled stop brakes until |vx| is below this ..."),
+    config::number<&SupervisorConfig::standstill_radps>("standstill_radps", "rad/s", "[1e-3, 10]",
+                                                        "... and |omega| below this, then quick stop"),
+    config::integer<&SupervisorConfig::stop_decel_timeout_ms>(
+        "stop_decel_timeout_ms", "ms", "[1, 600000]",
+        "a controlled stop brakes at most this long, then quick stop (the drives' own ramp)"),
+    config::number<&SupervisorConfig::max_tracking_error_m>(
+        "max_tracking_error_m", "m", "[1e-3, 1000]",
+        "the distance from z to the reference the controller is given (p_r(s) with the governor) beyond this ..."),
+    config::number<&SupervisorConfig::max_tracking_error_s>(
+        "max_tracking_error_s", "s", "[0, 3600]",
+        "... for longer than this stops the robot (controlled stop); 0: not supervised"),
+    config::number<&SupervisorConfig::max_saturation_s>(
+        "max_saturation_s", "s", "[0, 3600]",
+        "the torque allocation limiting u for longer than this stops the robot (controlled stop); 0: not supervised"),
 };
 inline constexpr config::ParamTable kSupervisorTable{kSupervisorParams};
 constexpr const config::ParamTable& SupervisorConfig::params() { return kSupervisorTable; }

@@ -32,7 +32,7 @@ bool drive_may_apply_torque(std::uint16_t sw) {
 }
 
 void StopSequence::begin(Reaction kind, std::uint8_t watch, std::uint64_t now_us, std::uint64_t bound_us,
-                         std::uint64_t retry_us) {
+                         std::uint64_t retry_us, std::uint64_t decel_bound_us) {
   kind_ = kind == Reaction::kWarn ? Reaction::kControlledStop : kind;
   watch_ = static_cast<std::uint8_t>(watch & 0x0F);
   confirmed_ = 0;
@@ -41,7 +41,10 @@ void StopSequence::begin(Reaction kind, std::uint8_t watch, std::uint64_t now_us
   ended_us_ = 0;
   bound_us_ = bound_us;
   retry_us_ = retry_us;
-  phase_ = kind_ == Reaction::kControlledStop ? StopPhase::kDecelerate : StopPhase::kWaitDrives;
+  decel_bound_us_ = decel_bound_us;
+  wait_began_us_ = 0;
+  decel_timed_out_ = false;
+  phase_ = kind_ == Reaction::kControlledStop && decel_bound_us > 0 ? StopPhase::kDecelerate : StopPhase::kWaitDrives;
   if (phase_ == StopPhase::kWaitDrives) enter_wait(now_us);
   update(now_us);
 }
@@ -61,8 +64,15 @@ void StopSequence::escalate(Reaction kind, std::uint64_t now_us) {
   update(now_us);
 }
 
+void StopSequence::standstill_reached(std::uint64_t now_us) {
+  if (phase_ != StopPhase::kDecelerate) return;
+  enter_wait(now_us);
+  update(now_us);
+}
+
 void StopSequence::enter_wait(std::uint64_t now_us) {
   phase_ = StopPhase::kWaitDrives;
+  wait_began_us_ = now_us;
   pending_commands_ = 0x0F;  // every drive, watched or not
   last_command_us_ = now_us;
 }
@@ -79,12 +89,12 @@ void StopSequence::on_statusword(int wheel, std::uint16_t sw) {
 
 void StopSequence::update(std::uint64_t now_us) {
   if (phase_ == StopPhase::kDecelerate) {
-    // The deceleration profile (through the torque allocation) belongs here; until it exists the robot is
-    // decelerated by zero torque targets alone and the drive command follows at once.
+    if (now_us - began_us_ < decel_bound_us_) return;  // the node brakes and reports standstill
+    decel_timed_out_ = true;
     enter_wait(now_us);
   }
   if (phase_ != StopPhase::kWaitDrives) return;
-  if (unconfirmed() == 0 || now_us - began_us_ >= bound_us_) {
+  if (unconfirmed() == 0 || now_us - wait_began_us_ >= bound_us_) {
     phase_ = StopPhase::kDone;
     ended_us_ = now_us;
     return;

@@ -24,6 +24,8 @@ bool Supervisor::start(std::uint64_t now_us) {
   first_fault_ = FaultRecord{};
   missing_in_row_ = 0;
   refused_in_row_ = 0;
+  tracking_in_row_ = 0;
+  saturated_in_row_ = 0;
   enter(SupervisorState::kStartup, now_us);
   return true;
 }
@@ -117,7 +119,7 @@ bool Supervisor::reset(std::uint64_t now_us) {
 }
 
 Reaction Supervisor::cycle_missing(std::uint32_t missing, std::uint64_t now_us) {
-  if (++missing_in_row_ < max_missing_cycles_) return Reaction::kWarn;
+  if (++missing_in_row_ < limits_.max_missing_cycles) return Reaction::kWarn;
   return report(FaultCode::kFeedbackMissing, 0, missing, missing_in_row_, now_us);
 }
 
@@ -125,7 +127,7 @@ Reaction Supervisor::sync_periods_skipped(std::uint64_t periods, std::uint64_t n
   if (periods == 0) return Reaction::kWarn;
   const std::uint64_t n = missing_in_row_ + periods;
   missing_in_row_ = n > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<std::uint32_t>(n);
-  if (missing_in_row_ < max_missing_cycles_) return Reaction::kWarn;
+  if (missing_in_row_ < limits_.max_missing_cycles) return Reaction::kWarn;
   return report(FaultCode::kSyncStarved, 0, static_cast<std::uint32_t>(periods > 0xFFFFFFFFu ? 0xFFFFFFFFu : periods),
                 missing_in_row_, now_us);
 }
@@ -135,7 +137,7 @@ Reaction Supervisor::targets_offered(bool queued, std::uint64_t now_us) {
     refused_in_row_ = 0;
     return Reaction::kWarn;
   }
-  if (++refused_in_row_ < max_missing_cycles_) return Reaction::kWarn;
+  if (++refused_in_row_ < limits_.max_missing_cycles) return Reaction::kWarn;
   return report(FaultCode::kTargetsRefused, 0, 0, refused_in_row_, now_us);
 }
 
@@ -147,6 +149,22 @@ Reaction Supervisor::controller_output(control::ControlStatus status, bool u_fin
   if (status == control::ControlStatus::kVelocityFloor)
     return report(FaultCode::kControllerVelocityFloor, 0, static_cast<std::uint32_t>(status), 0, now_us);
   return Reaction::kWarn;
+}
+
+Reaction Supervisor::tracking(double error_m, std::uint8_t limit_bits, std::uint64_t now_us) {
+  Reaction r = Reaction::kWarn;
+  const bool beyond = !(error_m <= limits_.max_tracking_error_m);  // NaN counts as beyond
+  tracking_in_row_ = beyond ? (tracking_in_row_ < 0xFFFFFFFFu ? tracking_in_row_ + 1 : tracking_in_row_) : 0;
+  saturated_in_row_ =
+      limit_bits != 0 ? (saturated_in_row_ < 0xFFFFFFFFu ? saturated_in_row_ + 1 : saturated_in_row_) : 0;
+  if (limits_.tracking_error_cycles > 0 && tracking_in_row_ == limits_.tracking_error_cycles) {
+    const double mm = error_m * 1000.0;
+    const std::uint32_t detail = !(mm < 4294967295.0) ? 0xFFFFFFFFu : static_cast<std::uint32_t>(mm);
+    r = more_severe(r, report(FaultCode::kTrackingErrorExceeded, 0, detail, tracking_in_row_, now_us));
+  }
+  if (limits_.saturation_cycles > 0 && saturated_in_row_ == limits_.saturation_cycles)
+    r = more_severe(r, report(FaultCode::kSaturatedTooLong, 0, limit_bits, saturated_in_row_, now_us));
+  return r;
 }
 
 }  // namespace skid::app

@@ -16,7 +16,9 @@
 //
 // Signals with memory are counted here: cycles in a row without complete feedback (a SYNC period the loop
 // skipped counts as one), cycles in a row whose targets were refused; they become faults at
-// max_missing_cycles. Controller outputs are classified (non-finite: fault; near-singular (27), DFL's vx
+// max_missing_cycles. Cycles in a row whose tracking error exceeds max_tracking_error_m become
+// kTrackingErrorExceeded at tracking_error_cycles, cycles in a row whose allocation limited u become
+// kSaturatedTooLong at saturation_cycles (0: not supervised). Controller outputs are classified (non-finite: fault; near-singular (27), DFL's vx
 // floor: warnings).
 //
 // Every transition and every report goes to the observer, in order (the log of a run); no heap, no text.
@@ -52,9 +54,19 @@ class SupervisorObserver {
   ~SupervisorObserver() = default;
 };
 
+/// The bounds of the signals with memory.
+struct SupervisionLimits {
+  std::uint32_t max_missing_cycles = 3;     ///< cycles in a row without feedback / with refused targets
+  double max_tracking_error_m = 1.0;        ///< |z - p_r| beyond this ...
+  std::uint32_t tracking_error_cycles = 0;  ///< ... for this many cycles in a row: kTrackingErrorExceeded (0: off)
+  std::uint32_t saturation_cycles = 0;      ///< cycles in a row with a limit flag: kSaturatedTooLong (0: off)
+};
+
 class Supervisor {
  public:
-  void configure(std::uint32_t max_missing_cycles) { max_missing_cycles_ = max_missing_cycles; }
+  void configure(std::uint32_t max_missing_cycles) { limits_.max_missing_cycles = max_missing_cycles; }
+  void configure(const SupervisionLimits& limits) { limits_ = limits; }
+  const SupervisionLimits& limits() const { return limits_; }
   void set_observer(SupervisorObserver* observer) { observer_ = observer; }
 
   /// kIdle -> kStartup; false (nothing changes) in any other state or while a fault is latched.
@@ -94,6 +106,11 @@ class Supervisor {
   /// The controller's output of this cycle: non-finite (status or u) is a fault, near-singular and the vx
   /// floor are warnings.
   Reaction controller_output(control::ControlStatus status, bool u_finite, std::uint64_t now_us);
+  /// A control cycle's tracking error |z - p_r| [m] (a non-finite one counts as beyond the bound) and the
+  /// allocation's limit flags (LimitFlags::bits(), 0: u followed).
+  Reaction tracking(double error_m, std::uint8_t limit_bits, std::uint64_t now_us);
+  std::uint32_t tracking_error_in_row() const { return tracking_in_row_; }
+  std::uint32_t saturated_in_row() const { return saturated_in_row_; }
 
   // ---- what it decided
   SupervisorState state() const { return state_; }
@@ -124,7 +141,7 @@ class Supervisor {
   void stop_with(Reaction r, StopCause cause, std::uint64_t now_us);
 
   SupervisorObserver* observer_ = nullptr;
-  std::uint32_t max_missing_cycles_ = 3;
+  SupervisionLimits limits_;
   SupervisorState state_ = SupervisorState::kIdle;
   Reaction stop_reaction_ = Reaction::kWarn;
   StopCause stop_cause_ = StopCause::kNone;
@@ -137,6 +154,8 @@ class Supervisor {
   std::uint64_t counts_[kFaultCodeCount] = {};
   std::uint32_t missing_in_row_ = 0;
   std::uint32_t refused_in_row_ = 0;
+  std::uint32_t tracking_in_row_ = 0;
+  std::uint32_t saturated_in_row_ = 0;
 };
 
 }  // namespace skid::app

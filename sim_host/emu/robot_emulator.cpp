@@ -102,8 +102,7 @@ bool RobotEmulator::track(double t_s, const sim::State& x) {
   return false;
 }
 
-void RobotEmulator::sample() {
-  if (observer_ == nullptr || k_ % log_every_ != 0) return;
+PlantSample RobotEmulator::plant_sample() const {
   PlantSample s;
   s.k = k_;
   s.t_s = static_cast<double>(k_) * period_s_;
@@ -113,7 +112,12 @@ void RobotEmulator::sample() {
   s.u_applied = robot_.applied_input();
   s.friction = plant_.friction_at(s.truth);
   s.path_distance_m = path_distance_;
-  observer_->on_plant_sample(s);
+  return s;
+}
+
+void RobotEmulator::sample() {
+  if (observer_ == nullptr || k_ % log_every_ != 0) return;
+  observer_->on_plant_sample(plant_sample());
 }
 
 void RobotEmulator::track_path(double t_s) {
@@ -164,6 +168,24 @@ void RobotEmulator::on_sync(const canopen::SyncMessage& sync, canopen::FrameSink
     track_path(static_cast<double>(k_) * period_s_);
     if (ok) sample();
     fault = !ok;
+  } else if (!diverged_) {
+    // After the run's end the robot still moves while the master stops it (its braking, then the drives'
+    // quick stop): the plant goes on with the drives' targets, outside the run's metrics.
+    model::WheelTorques<double> targets{{0, 0, 0, 0}};
+    for (int w = 0; w < canopen::kWheelCount; ++w) targets.nm[w] = drive_[w]->torque_target_nm();
+    robot_.set_torque_targets(targets);
+    robot_.advance_period(period_s_, [&](double, double h, const sim::State&) {
+      const std::array<double, 4> speed = robot_.wheel_speeds_radps();
+      for (int w = 0; w < canopen::kWheelCount; ++w) position_rad_[w] += speed[static_cast<std::size_t>(w)] * h;
+      return true;
+    });
+    ++stop_k_;
+    if (observer_ != nullptr) {
+      PlantSample s = plant_sample();
+      s.k = k_ + stop_k_;
+      s.t_s = static_cast<double>(s.k) * period_s_;
+      observer_->on_stop_sample(s);
+    }
   }
   if (fault)
     for (auto& d : drive_) d->raise_fault(kEmcyPlantDiverged, sink);

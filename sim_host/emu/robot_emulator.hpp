@@ -57,6 +57,9 @@ struct PlantSample {
 class PlantObserver {
  public:
   virtual void on_plant_sample(const PlantSample& s) = 0;
+  /// Every period after the run's end while the drives still get SYNC (the master's stop: its braking, the
+  /// drives' quick stop): the plant moves on, k counts on from K; not part of the run's metrics.
+  virtual void on_stop_sample(const PlantSample& /*s*/) {}
 
  protected:
   ~PlantObserver() = default;
@@ -120,6 +123,7 @@ class RobotEmulator {
   bool track(double t_s, const sim::State& x);
   void track_path(double t_s);
   void sample();
+  PlantSample plant_sample() const;
 
   sim::Scenario sc_;
   canopen::RobotBusLayout layout_;
@@ -139,6 +143,7 @@ class RobotEmulator {
   std::uint64_t log_every_;
   std::uint64_t syncs_ = 0;
   std::uint64_t k_ = 0;
+  std::uint64_t stop_k_ = 0;  ///< periods integrated after the run's end (the stop)
   bool started_ = false;
   bool diverged_ = false;
   bool stopped_after_run_ = false;

@@ -52,7 +52,7 @@ TEST_GROUP(ControlNodeAllocation) {
     tc.type = trajectory::TrajectoryKind::kPolynomial;
     CHECK(traj.init(tc).ok());
   }
-  void check_cycles_allocate_nothing(app::ControlNodeConfig cfg);
+  void check_cycles_allocate_nothing(app::ControlNodeConfig cfg, bool stop = false);
 };
 
 namespace {
@@ -71,7 +71,10 @@ app::ControlNodeConfig envelope_config() {
 }  // namespace
 
 /// Start-up, then 500 running cycles under the allocation counter.
-void TEST_GROUP_CppUTestGroupControlNodeAllocation::check_cycles_allocate_nothing(app::ControlNodeConfig cfg) {
+/// With stop: then a controlled stop (request_stop) under the counter too: the braking cycles while the
+/// localization reports the speed falling to standstill, the drive command, the wait, NMT stop.
+void TEST_GROUP_CppUTestGroupControlNodeAllocation::check_cycles_allocate_nothing(app::ControlNodeConfig cfg,
+                                                                                  bool stop) {
   cfg.cycles = 100000;
   Peer peer;
   const auto owned = std::make_unique<app::ControlNode>(cfg, model::VehicleParams<double>{}, traj, iol, peer);
@@ -107,10 +110,24 @@ void TEST_GROUP_CppUTestGroupControlNodeAllocation::check_cycles_allocate_nothin
   {
     test::AllocationGuard guard;
     for (int k = 0; k < 500; ++k) cycle();
+    if (stop) {
+      node.request_stop(now);
+      for (int k = 0; k < 2000 && node.active(); ++k) {
+        s.vx_mps = s.vx_mps > 0.01 ? s.vx_mps - 0.004 : 0.0;
+        cycle();
+      }
+    }
     allocations = guard.count();
   }
-  CHECK(node.phase() == app::NodePhase::kRunning);
-  CHECK_EQUAL(501u, node.counters().cycles);
+  if (stop) {
+    // The scripted drives never report the stop: the wait ends at its bound (kStopUnconfirmed), NMT stop.
+    CHECK(node.phase() == app::NodePhase::kFailed);
+    CHECK(node.supervisor().first_fault().code == app::FaultCode::kStopUnconfirmed);
+    CHECK(node.counters().braking_cycles >= 100);
+  } else {
+    CHECK(node.phase() == app::NodePhase::kRunning);
+    CHECK_EQUAL(501u, node.counters().cycles);
+  }
   LONGS_EQUAL(0, allocations);
   // The counter does see an allocation.
   std::unique_ptr<int> p;
@@ -128,6 +145,10 @@ TEST(ControlNodeAllocation, RunningCyclesWithTheEnvelopeAllocateNothing) {
   const app::ControlNodeConfig cfg = envelope_config();
   CHECK(cfg.governor.enabled && cfg.motor.enabled);
   check_cycles_allocate_nothing(cfg);
+}
+
+TEST(ControlNodeAllocation, AControlledStopWithItsBrakingAllocatesNothing) {
+  check_cycles_allocate_nothing(envelope_config(), true);
 }
 
 TEST(ControlNodeAllocation, RealtimeLoopAllocatesNothing) {

@@ -601,3 +601,79 @@ TEST(ControlNode, TargetsRefusedForMaxMissingCyclesInARowStopTheRobot) {
   CHECK_EQUAL(3u, first_fault().aux);
   CHECK_EQUAL(3u, first_fault().cycle);
 }
+
+TEST(ControlNode, ATrackingErrorBeyondItsBoundForTheConfiguredCyclesIsAControlledStopThatBrakes) {
+  cfg.max_tracking_error_m = 0.5;
+  cfg.tracking_error_cycles = 5;
+  canopen::LocalizationState far;
+  far.x_m = 50.0;  // every reference of the default trajectory is tens of metres away
+  far.vx_mps = 1.0;
+  to_running(far);  // cycle 0: the first beyond the bound
+  for (int k = 1; k < 4; ++k) {
+    sync_now();
+    feedback(kOpEnabled, far);
+    CHECK(node->phase() == app::NodePhase::kRunning);
+  }
+  sync_now();
+  const std::size_t before = sink.frames.size();
+  feedback(kOpEnabled, far);  // cycle 4: the 5th in a row
+  CHECK(node->phase() == app::NodePhase::kStopping);
+  CHECK(first_fault().code == app::FaultCode::kTrackingErrorExceeded);
+  CHECK_EQUAL(4u, first_fault().cycle);
+  CHECK_EQUAL(5u, first_fault().aux);
+  CHECK(first_fault().detail > 40000u);  // [mm]
+  CHECK(node->supervisor().stop_reaction() == app::Reaction::kControlledStop);
+  CHECK_TRUE(node->stop_sequence().decelerating());
+  // The braking step from vx = 1 m/s: F1 = -m a_max, F2 = 0, a quarter of F1 r per wheel, no drive command.
+  const double per_wheel_nm = -vp.mass_kg * cfg.braking.decel_mps2 * vp.wheel_radius_m / 4.0;
+  std::int16_t p[4];
+  CHECK(canopen::decode_torque_targets_raw(cfg.startup.layout, sink.frames.back(), p));
+  for (int w = 0; w < 4; ++w) DOUBLES_EQUAL(per_wheel_nm, canopen::permille_to_torque(p[w], 30.0), 0.015 + 1e-12);
+  for (std::size_t i = before; i < sink.frames.size(); ++i) CHECK(sink.frames[i].identifier() != 0x201);
+  // The next periods brake again at each complete feedback; standstill ends the braking: quick stop.
+  sync_now();
+  CHECK_TRUE(node->awaiting());
+  feedback(kOpEnabled, far);
+  CHECK_EQUAL(2u, node->counters().braking_cycles);
+  CHECK_TRUE(node->stop_sequence().decelerating());
+  sync_now();
+  canopen::LocalizationState still = far;
+  still.vx_mps = 0.0;
+  const std::size_t at_still = sink.frames.size();
+  feedback(kOpEnabled, still);
+  CHECK_FALSE(node->stop_sequence().decelerating());
+  CHECK(sink.frames.at(at_still) == frame(0x200, {0, 0, 0, 0, 0, 0, 0, 0}));
+  for (std::uint32_t n = 1; n <= 4; ++n) CHECK(sink.frames.at(at_still + n) == frame(0x200 + n, {0x02, 0x00}));
+  complete_stop();
+  CHECK(node->phase() == app::NodePhase::kFailed);
+}
+
+TEST(ControlNode, FeedbackMissingWhileBrakingTurnsTheControlledStopIntoAQuickStop) {
+  canopen::LocalizationState moving;
+  moving.vx_mps = 2.0;
+  to_running(moving);
+  node->request_stop(now);
+  sync_now();
+  feedback(kOpEnabled, moving);  // the stop's cycle: braking begins
+  CHECK_TRUE(node->stop_sequence().decelerating());
+  const std::size_t before = sink.frames.size();
+  // The first SYNC opens a period, the next three close periods without feedback (nothing answers).
+  const std::uint64_t s0 = node->counters().syncs_sent;
+  while (node->counters().syncs_sent < s0 + 3) {
+    CHECK_TRUE(node->stop_sequence().decelerating());
+    now = node->next_deadline_us();
+    node->on_time(now);
+  }
+  CHECK_TRUE(node->stop_sequence().decelerating());
+  while (node->counters().syncs_sent < s0 + 4 && node->stop_sequence().decelerating()) {
+    now = node->next_deadline_us();
+    node->on_time(now);
+  }
+  // The third period without feedback: kFeedbackMissing, a quick stop; the drive command at once.
+  CHECK(first_fault().code == app::FaultCode::kFeedbackMissing);
+  CHECK(node->supervisor().stop_reaction() == app::Reaction::kQuickStop);
+  CHECK_FALSE(node->stop_sequence().decelerating());
+  CHECK_EQUAL(4u, count_id(0x201, before) + count_id(0x202, before) + count_id(0x203, before) + count_id(0x204, before));
+  complete_stop();
+  CHECK(node->phase() == app::NodePhase::kFailed);
+}

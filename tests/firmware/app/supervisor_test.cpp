@@ -91,6 +91,8 @@ TEST(Supervisor, EveryFaultCodeHasTheReactionOfTheTable) {
   CHECK(app::reaction_of(FaultCode::kControllerSingular) == Reaction::kWarn);
   CHECK(app::reaction_of(FaultCode::kControllerVelocityFloor) == Reaction::kWarn);
   CHECK(app::reaction_of(FaultCode::kObjectSkipped) == Reaction::kWarn);
+  CHECK(app::reaction_of(FaultCode::kTrackingErrorExceeded) == Reaction::kControlledStop);
+  CHECK(app::reaction_of(FaultCode::kSaturatedTooLong) == Reaction::kControlledStop);
   // Out of range: the safe side.
   CHECK(app::reaction_of(static_cast<FaultCode>(200)) == Reaction::kQuickStop);
 }
@@ -217,6 +219,63 @@ TEST(Supervisor, ControllerOutputNonFiniteIsAFaultTheRegularisationsAreWarnings)
   CHECK(sv.state() == SupervisorState::kStopping);
 }
 
+TEST(Supervisor, ATrackingErrorBeyondItsBoundForTheConfiguredCyclesIsAControlledStop) {
+  app::SupervisionLimits l;
+  l.max_tracking_error_m = 0.5;
+  l.tracking_error_cycles = 4;
+  sv.configure(l);
+  to_tracking();
+  CHECK(sv.tracking(0.6, 0, 1) == Reaction::kWarn);
+  CHECK(sv.tracking(0.6, 0, 2) == Reaction::kWarn);
+  CHECK(sv.tracking(0.5, 0, 3) == Reaction::kWarn);  // at the bound: within; the row restarts
+  CHECK_EQUAL(0u, sv.tracking_error_in_row());
+  for (int i = 0; i < 3; ++i) CHECK(sv.tracking(0.75, 0, 4 + i) == Reaction::kWarn);
+  CHECK(sv.state() == SupervisorState::kTracking);
+  CHECK(sv.tracking(0.75, 0, 7) == Reaction::kControlledStop);  // the 4th cycle in a row
+  CHECK(sv.state() == SupervisorState::kStopping);
+  CHECK(sv.stop_reaction() == Reaction::kControlledStop);
+  CHECK(sv.first_fault().code == FaultCode::kTrackingErrorExceeded);
+  CHECK_EQUAL(750u, sv.first_fault().detail);
+  CHECK_EQUAL(4u, sv.first_fault().aux);
+  CHECK_EQUAL(1u, sv.count(FaultCode::kTrackingErrorExceeded));
+  sv.tracking(0.75, 0, 8);  // reported once per row
+  CHECK_EQUAL(1u, sv.count(FaultCode::kTrackingErrorExceeded));
+}
+
+TEST(Supervisor, ANonFiniteTrackingErrorCountsAsBeyondTheBound) {
+  app::SupervisionLimits l;
+  l.tracking_error_cycles = 2;
+  sv.configure(l);
+  to_tracking();
+  const double nan = 0.0 / 0.0;
+  CHECK(sv.tracking(nan, 0, 1) == Reaction::kWarn);
+  CHECK(sv.tracking(nan, 0, 2) == Reaction::kControlledStop);
+  CHECK_EQUAL(0xFFFFFFFFu, sv.first_fault().detail);
+}
+
+TEST(Supervisor, SaturationInARowForTheConfiguredCyclesIsAControlledStopAndZeroCyclesIsOff) {
+  app::SupervisionLimits l;
+  l.saturation_cycles = 3;
+  sv.configure(l);
+  to_tracking();
+  CHECK(sv.tracking(0.0, 0x1, 1) == Reaction::kWarn);
+  CHECK(sv.tracking(0.0, 0x4, 2) == Reaction::kWarn);
+  CHECK(sv.tracking(0.0, 0x0, 3) == Reaction::kWarn);  // followed: the row restarts
+  CHECK(sv.tracking(0.0, 0x1, 4) == Reaction::kWarn);
+  CHECK(sv.tracking(0.0, 0x1, 5) == Reaction::kWarn);
+  CHECK(sv.tracking(0.0, 0x9, 6) == Reaction::kControlledStop);
+  CHECK(sv.first_fault().code == FaultCode::kSaturatedTooLong);
+  CHECK_EQUAL(0x9u, sv.first_fault().detail);
+  CHECK_EQUAL(3u, sv.first_fault().aux);
+
+  app::Supervisor off;  // the defaults: neither is supervised
+  CHECK_TRUE(off.start(0));
+  off.startup_complete(1);
+  off.tracking_started(2);
+  for (int i = 0; i < 100000; ++i) CHECK(off.tracking(1e9, 0xF, 3) == Reaction::kWarn);
+  CHECK(off.state() == SupervisorState::kTracking);
+}
+
 TEST(Supervisor, AfterTheStopReportsAreRecordedOnly) {
   to_tracking();
   sv.begin_stop(StopCause::kEndOfRun, 1);
@@ -283,9 +342,16 @@ TEST(StopSequence, TheBoundEndsTheWaitAndNamesTheDrivesThatDidNotConfirm) {
 
 TEST(StopSequence, AControlledStopDeceleratesFirstAndAMoreSevereStopChangesTheCommand) {
   app::StopSequence s;
-  s.begin(Reaction::kControlledStop, 0x0F, 0, 10000, 0);
-  // The deceleration step ends at once for now (zero targets): the quick stop follows.
+  s.begin(Reaction::kControlledStop, 0x0F, 0, 10000, 0, 50000);
+  // The deceleration: no drive command until standstill.
+  CHECK(s.phase() == app::StopPhase::kDecelerate);
+  CHECK_EQUAL(0x00, s.take_commands(0));
+  s.update(49999);
+  CHECK(s.phase() == app::StopPhase::kDecelerate);
+  s.standstill_reached(20000);
   CHECK(s.phase() == app::StopPhase::kWaitDrives);
+  CHECK_FALSE(s.decel_timed_out());
+  CHECK_EQUAL(20000u, s.wait_began_us());
   CHECK(s.drive_command() == canopen::Cia402Command::kQuickStop);
   CHECK_EQUAL(0x0F, s.take_commands(0));
   s.on_statusword(2, 0x0040);
@@ -298,4 +364,27 @@ TEST(StopSequence, AControlledStopDeceleratesFirstAndAMoreSevereStopChangesTheCo
   s.unwatch(0x0B);  // the others are known dead
   s.update(300);
   CHECK_TRUE(s.done());
+}
+
+TEST(StopSequence, TheDecelerationEndsAtItsBoundAndTheWaitsBoundCountsFromThere) {
+  app::StopSequence s;
+  s.begin(Reaction::kControlledStop, 0x0F, 1000, 10000, 0, 50000);
+  s.update(50999);
+  CHECK(s.phase() == app::StopPhase::kDecelerate);
+  s.update(51000);  // the bound: the drive command follows, as at standstill
+  CHECK(s.phase() == app::StopPhase::kWaitDrives);
+  CHECK_TRUE(s.decel_timed_out());
+  CHECK_EQUAL(0x0F, s.take_commands(51000));
+  s.update(60999);
+  CHECK(s.phase() == app::StopPhase::kWaitDrives);
+  s.update(61000);  // 10 ms after the wait began, not after the stop began
+  CHECK_TRUE(s.done());
+  CHECK_EQUAL(0x0F, s.unconfirmed());
+}
+
+TEST(StopSequence, AControlledStopWithoutADecelerationBoundCommandsTheDrivesAtOnce) {
+  app::StopSequence s;
+  s.begin(Reaction::kControlledStop, 0x0F, 0, 10000, 0);
+  CHECK(s.phase() == app::StopPhase::kWaitDrives);
+  CHECK_EQUAL(0x0F, s.take_commands(0));
 }

@@ -41,6 +41,8 @@ const char* to_string(FaultCode code) {
     case FaultCode::kControllerNonFinite: return "controller output not finite";
     case FaultCode::kControllerSingular: return "controller near-singular (27)";
     case FaultCode::kControllerVelocityFloor: return "controller at its vx floor";
+    case FaultCode::kTrackingErrorExceeded: return "tracking error beyond its bound for too long";
+    case FaultCode::kSaturatedTooLong: return "torque allocation limited for too long";
     case FaultCode::kStopUnconfirmed: return "drives did not report the stop";
     case FaultCode::kCount: break;
   }
@@ -145,6 +147,12 @@ std::string describe(const app::FaultRecord& r) {
     case FaultCode::kControllerSingular:
     case FaultCode::kControllerVelocityFloor:
       s += ": status " + std::string(control::to_string(static_cast<control::ControlStatus>(r.detail)));
+      break;
+    case FaultCode::kTrackingErrorExceeded:
+      s += ": " + std::to_string(r.detail) + " mm, " + std::to_string(r.aux) + " cycles in a row beyond the bound";
+      break;
+    case FaultCode::kSaturatedTooLong:
+      s += ": limit flags " + hex(r.detail, 1) + ", " + std::to_string(r.aux) + " cycles in a row";
       break;
     case FaultCode::kStopUnconfirmed: s += ": " + drives(r.detail); break;
     default: break;

@@ -32,6 +32,7 @@
 
 #include "app/bus_frame_sink.hpp"
 #include "apps/firmware_csv.hpp"
+#include "emu/fault_injector.hpp"
 #include "emu/robot_emulator.hpp"
 #include "hal/linux/posix_clock.hpp"
 #include "hal/linux/socketcan_bus.hpp"
@@ -153,7 +154,8 @@ int run(int argc, char** argv) {
     return 1;
   }
   hal::SocketCanBus& bus = *opened.bus;
-  app::BusFrameSink sink(bus);
+  app::BusFrameSink bus_sink(bus);
+  emu::FaultInjector sink(sc.faults, sc.robot.timing.period_us(), layout.sync_cob_id, bus_sink);  // faults:
   if (wall_heartbeats) robot.set_node_clock(&clock);
   if (!(silence_s >= 0)) return usage_error("--master-silence-s must be >= 0");
   std::printf("skid-plant: %s listening on %s\n", sc.robot.name, iface.c_str());
@@ -189,7 +191,7 @@ int run(int argc, char** argv) {
     last_rx_us = clock.now_us();
     while (bus.receive(f, ts)) {
       ++frames;
-      robot.on_frame(f, sink);
+      sink.deliver(f, robot);
     }
     print_torque_events(robot, printed);
   }

@@ -40,7 +40,12 @@ RobotEmulator::RobotEmulator(const sim::Scenario& sc, const canopen::RobotBusLay
     drive_[w] = std::make_unique<DriveEmulator>(layout.drive_node[w], sc.robot.motor.rated_torque_nm, o);
   }
   loc_ = std::make_unique<LocalizationEmulator>(layout.localization_node);
-  loc_->set_state(robot_.state());
+  if (!loc_frozen_) {
+    sim::State reported = robot_.state();
+    reported[model::kX] += loc_dx_m_;
+    reported[model::kY] += loc_dy_m_;
+    loc_->set_state(reported);
+  }
 }
 
 std::uint64_t RobotEmulator::master_consumer_time_us() const {
@@ -195,7 +200,12 @@ void RobotEmulator::on_sync(const canopen::SyncMessage& sync, canopen::FrameSink
   const std::array<double, 4> speed = robot_.wheel_speeds_radps();
   for (int w = 0; w < canopen::kWheelCount; ++w)
     drive_[w]->set_actual(robot_.applied_torques().nm[w], speed[static_cast<std::size_t>(w)], position_rad_[w]);
-  loc_->set_state(robot_.state());
+  if (!loc_frozen_) {
+    sim::State reported = robot_.state();
+    reported[model::kX] += loc_dx_m_;
+    reported[model::kY] += loc_dy_m_;
+    loc_->set_state(reported);
+  }
 
   if (node_clock_ == nullptr) {
     for (auto& d : drive_) d->heartbeat(node_us_, sink);

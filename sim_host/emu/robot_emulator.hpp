@@ -106,6 +106,13 @@ class RobotEmulator {
   /// Every frame on the bus (the emulator's own frames are not fed back).
   void on_frame(const hal::CanFrame& frame, canopen::FrameSink& sink);
 
+  /// Fault injection: the localization reports X + dx, Y + dy, or (frozen) repeats what it last reported.
+  void set_localization_fault(double dx_m, double dy_m, bool frozen) {
+    loc_dx_m_ = dx_m;
+    loc_dy_m_ = dy_m;
+    loc_frozen_ = frozen;
+  }
+
   bool started() const { return started_; }
   std::uint64_t cycle() const { return k_; }
   std::uint64_t cycles() const { return cycles_; }
@@ -143,7 +150,9 @@ class RobotEmulator {
   std::uint64_t log_every_;
   std::uint64_t syncs_ = 0;
   std::uint64_t k_ = 0;
-  std::uint64_t stop_k_ = 0;  ///< periods integrated after the run's end (the stop)
+  std::uint64_t stop_k_ = 0;
+  double loc_dx_m_ = 0, loc_dy_m_ = 0;
+  bool loc_frozen_ = false;  ///< periods integrated after the run's end (the stop)
   bool started_ = false;
   bool diverged_ = false;
   bool stopped_after_run_ = false;

@@ -14,6 +14,7 @@
 #include "plant/plant_integrator.hpp"
 #include "plant/robot_plant.hpp"
 #include "plant/terrain.hpp"
+#include "scenario/fault_schedule.hpp"
 
 namespace skid::sim {
 
@@ -179,6 +180,7 @@ struct Scenario {
   Metrics metrics;
   DivergenceBounds divergence;
   EmulatedDrives drives;
+  FaultSchedule faults;
 
   static constexpr const config::ParamTable& params();
   /// The robot's check, the plant's ranges, and the rules between them: the control period and the log period
@@ -201,6 +203,8 @@ inline constexpr config::Param kScenarioParams[] = {
     config::section<&Scenario::metrics>("metrics", "what the summary reports"),
     config::section<&Scenario::divergence>("divergence", "when a run is declared diverged"),
     config::section<&Scenario::drives>("drives", "the emulated drives' behaviour (firmware mode, skid-plant)"),
+    config::section<&Scenario::faults>("faults",
+                                       "faults the emulated robot injects (firmware mode, skid-plant; docs/faults.md)"),
 };
 inline constexpr config::ParamTable kScenarioTable{kScenarioParams};
 constexpr const config::ParamTable& Scenario::params() { return kScenarioTable; }

@@ -12,6 +12,7 @@
 #include "app/control_node.hpp"
 #include "app/lockstep_loop.hpp"
 #include "bus/in_memory_bus.hpp"
+#include "emu/fault_injector.hpp"
 #include "emu/robot_emulator.hpp"
 #include "hal/lockstep/lockstep_clock.hpp"
 #include "app/robot_config.hpp"
@@ -237,10 +238,11 @@ RunResult run_firmware(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
   InMemoryEndpoint& emu_ep = bus.attach(1024);
   app::BusFrameSink emu_sink(emu_ep);
   emu::RobotEmulator robot(sc, layout, config.period_us);
+  emu::FaultInjector faults(sc.faults, config.period_us, layout.sync_cob_id, emu_sink);  // the scenario's faults:
   auto drain_robot = [&] {
     hal::CanFrame f;
     std::uint64_t ts = 0;
-    while (emu_ep.receive(f, ts)) robot.on_frame(f, emu_sink);
+    while (emu_ep.receive(f, ts)) faults.deliver(f, robot);
   };
   bus.set_wait_hook([&](InMemoryEndpoint& waiter, std::uint64_t) {
     if (&waiter == &fw_ep) drain_robot();

@@ -7,7 +7,9 @@ independent DBC library) and checks it against the firmware's control CSV:
   - the run starts at the first SYNC after which the four DriveFeedback statuswords show operation
     enabled; for each CSV row i (one row per cycle), the LocalizationPose / LocalizationTwist after SYNC
     k0 + i decode to the CSV's measured X, Y, theta (modulo 2 pi), vx, vy, omega, and the TorqueTargets
-    frame after it (percent of the rated torque) to the CSV's torque commands.
+    frame after it (percent of the rated torque) to the CSV's torque commands; the last row is the final
+    state, which sends no targets (the frame after it is the stop's first braking step), so its torques
+    are not compared.
 usage: decode_capture.py DBC CAPTURE CONTROL_CSV [MARKER_ID_HEX]"""
 import csv
 import math
@@ -97,6 +99,8 @@ def main():
         pairs = [("X_m", float(pose["X"])), ("Y_m", float(pose["Y"])), ("vx_mps", float(twist["Vx"])),
                  ("vy_mps", float(twist["Vy"])), ("omega_radps", float(twist["Omega"]))]
         for w in range(1, 5):
+            if i == len(rows) - 1:
+                break  # the final state: no targets of its own
             pairs.append(("torque_cmd_%d_nm" % w, float(tgt["TargetTorque%d" % w]) * 1e-2 * rated[w]))
         for key, from_bus in pairs:
             d = abs(float(row[key]) - from_bus)

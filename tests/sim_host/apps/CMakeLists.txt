@@ -14,6 +14,14 @@ skid_add_vcan_test(hil_byte_identity_dopri5 IFACE vcan_hil_dp TIMEOUT 600
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
           $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-dopri5/paper-poly.yaml iol,dfl 3
   LABELS hil)
+# The same with injected faults (faults:, docs/faults.md): duplicated drive feedback drawn from the seed, a flood
+# of a foreign identifier, a localization freeze; the emulated robot injects them alike in both paths.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-faults/paper-poly.yaml
+     "${_poly}faults: {seed: 5, duplicate: [[0, 3, 385, 0.3], [0, 3, 386, 0.3]], flood: [[0.5, 1.5, 2032, 8]], localization_freeze: [[1.0, 1.1]]}\n")
+skid_add_vcan_test(hil_byte_identity_faults IFACE vcan_hil_ft TIMEOUT 600
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
+          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-faults/paper-poly.yaml iol 3
+  LABELS hil)
 # Real-time mode over vcan completes and prints its statistics (no timing thresholds).
 skid_add_vcan_test(hil_realtime_completes IFACE vcan_hil_rt TIMEOUT 300
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_realtime.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw> $<TARGET_FILE:skid-plant>

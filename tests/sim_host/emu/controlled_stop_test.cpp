@@ -8,16 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "app/bus_frame_sink.hpp"
-#include "app/control_node.hpp"
-#include "app/lockstep_loop.hpp"
-#include "app/robot_config.hpp"
-#include "bus/in_memory_bus.hpp"
-#include "emu/robot_emulator.hpp"
-#include "hal/lockstep/lockstep_clock.hpp"
+#include "closed_loop_support.hpp"
 #include "scenario/scenario_parser.hpp"
-#include "sim/controller_factory.hpp"
-#include "trajectory/any_trajectory.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -25,20 +17,8 @@ using namespace skid;
 
 namespace {
 
-struct StopCapture final : emu::PlantObserver {
-  emu::PlantSample last_run;  ///< the plant at the run's last period (the stop begins there)
-  std::vector<emu::PlantSample> stop;
-  void on_plant_sample(const emu::PlantSample& s) override { last_run = s; }
-  void on_stop_sample(const emu::PlantSample& s) override { stop.push_back(s); }
-};
-
 struct StopRun {
-  app::LockstepOutcome outcome = app::LockstepOutcome::kNodeFailed;
-  StopCapture cap;
-  app::NodeCounters counters;
-  bool decel_timed_out = true;
-  std::uint64_t wait_began_us = 0, began_us = 0;
-  double final_targets_nm[4] = {1, 1, 1, 1};
+  test::ClosedLoop loop;
   sim::Scenario sc;
 };
 
@@ -52,35 +32,7 @@ void run_and_stop(StopRun& out, double decel_mps2, double yaw_decel_radps2) {
   sc.robot.output.log_period_s = 0.002;  // every cycle
   sc.robot.supervisor.stop_decel_mps2 = decel_mps2;
   sc.robot.supervisor.stop_yaw_decel_radps2 = yaw_decel_radps2;
-  auto ctrl = sim::make_controller(sc, control::ControllerKind::kIol);
-  trajectory::AnyTrajectory<double> traj;
-  CHECK_TRUE(traj.init(sc.robot.trajectory).ok());
-  const canopen::RobotBusLayout layout = app::bus_layout(sc.robot);
-  const app::ControlNodeConfig config = app::control_node_config(sc.robot);
-  hal::LockstepClock clock;
-  sim::InMemoryBus bus(clock);
-  sim::InMemoryEndpoint& fw_ep = bus.attach(1024);
-  sim::InMemoryEndpoint& emu_ep = bus.attach(1024);
-  app::BusFrameSink emu_sink(emu_ep);
-  emu::RobotEmulator robot(sc, layout, config.period_us);
-  auto drain = [&] {
-    hal::CanFrame f;
-    std::uint64_t ts = 0;
-    while (emu_ep.receive(f, ts)) robot.on_frame(f, emu_sink);
-  };
-  bus.set_wait_hook([&](sim::InMemoryEndpoint& w, std::uint64_t) {
-    if (&w == &fw_ep) drain();
-  });
-  app::BusFrameSink fw_sink(fw_ep);
-  app::ControlNode node(config, sc.robot.vehicle, traj, *ctrl, fw_sink);
-  robot.set_observer(&out.cap);
-  out.outcome = app::run_lockstep(node, fw_ep, clock, 0);
-  drain();
-  out.counters = node.counters();
-  out.decel_timed_out = node.stop_sequence().decel_timed_out();
-  out.began_us = node.stop_sequence().began_us();
-  out.wait_began_us = node.stop_sequence().wait_began_us();
-  for (int w = 0; w < 4; ++w) out.final_targets_nm[w] = robot.drive(w).torque_target_nm();
+  out.loop.run(sc);
 }
 
 }  // namespace
@@ -91,11 +43,11 @@ TEST(ControlledStop, BrakesToStandstillWithinTheLimitsThenQuickStopsTheDrivesToZ
   const double a_max = 2.0, alpha_max = 4.0;
   StopRun run;
   run_and_stop(run, a_max, alpha_max);
-  CHECK(run.outcome == app::LockstepOutcome::kFinished);
+  CHECK(run.loop.outcome == app::LockstepOutcome::kFinished);
   const sim::Scenario& sc = run.sc;
   const double T = 0.002, m = sc.plant.vehicle.mass_kg, J = sc.plant.vehicle.inertia_kgm2;
-  const double v0 = std::fabs(run.cap.last_run.truth[model::kVx]);
-  const double w0 = std::fabs(run.cap.last_run.truth[model::kOmega]);
+  const double v0 = std::fabs(run.loop.last_run.truth[model::kVx]);
+  const double w0 = std::fabs(run.loop.last_run.truth[model::kOmega]);
   CHECK(v0 > 1.0);  // a real stop: the robot moves at the end of the run
 
   // The torque grid: 0.1 % of the rated torque per wheel, rounded to the nearest step.
@@ -108,27 +60,27 @@ TEST(ControlledStop, BrakesToStandstillWithinTheLimitsThenQuickStopsTheDrivesToZ
   const double t_bound = std::fmax(v0 / a_max, w0 / alpha_max) + 3 * T;
   const std::size_t bound_periods = static_cast<std::size_t>(std::ceil(t_bound / T));
   const double band_v = sc.robot.supervisor.standstill_mps, band_w = sc.robot.supervisor.standstill_radps;
-  std::size_t stopped_at = run.cap.stop.size();
-  for (std::size_t i = 0; i < run.cap.stop.size(); ++i) {
-    const sim::State& x = run.cap.stop[i].truth;
+  std::size_t stopped_at = run.loop.stop.size();
+  for (std::size_t i = 0; i < run.loop.stop.size(); ++i) {
+    const sim::State& x = run.loop.stop[i].truth;
     if (std::fabs(x[model::kVx]) < band_v && std::fabs(x[model::kOmega]) < band_w) {
       stopped_at = i;
       break;
     }
   }
-  CHECK(stopped_at < run.cap.stop.size());
+  CHECK(stopped_at < run.loop.stop.size());
   CHECK(stopped_at + 1 <= bound_periods);
   // The braking ended at standstill, not at its bound, and took as many periods as the plant (+- 2).
-  CHECK_FALSE(run.decel_timed_out);
-  CHECK(run.counters.braking_cycles + 2 >= stopped_at + 1);
-  CHECK(run.counters.braking_cycles <= stopped_at + 3);
-  CHECK(run.wait_began_us - run.began_us <= static_cast<std::uint64_t>(t_bound * 1e6));
+  CHECK_FALSE(run.loop.decel_timed_out);
+  CHECK(run.loop.counters.braking_cycles + 2 >= stopped_at + 1);
+  CHECK(run.loop.counters.braking_cycles <= stopped_at + 3);
+  CHECK(run.loop.wait_began_us - run.loop.began_us <= static_cast<std::uint64_t>(t_bound * 1e6));
 
   // The applied braking within the limits; the deceleration within the limit plus the rolling resistance.
-  double v_prev = run.cap.last_run.truth[model::kVx];
+  double v_prev = run.loop.last_run.truth[model::kVx];
   double peak_F1 = 0;
   for (std::size_t i = 0; i < stopped_at; ++i) {
-    const emu::PlantSample& s = run.cap.stop[i];
+    const emu::PlantSample& s = run.loop.stop[i];
     CHECK(std::fabs(s.u_applied[0]) <= m * a_max + q_F1 + 1e-9);
     CHECK(std::fabs(s.u_applied[1]) <= J * alpha_max + q_F2 + 1e-9);
     CHECK(s.u_applied[0] * v_prev <= q_F1 * std::fabs(v_prev) + 1e-9);  // it brakes, never drives on
@@ -141,8 +93,8 @@ TEST(ControlledStop, BrakesToStandstillWithinTheLimitsThenQuickStopsTheDrivesToZ
   CHECK(peak_F1 > 0.9 * m * a_max);  // the limit is used, not a gentler braking
 
   // Then the drives: quick stop, zero torque at the end.
-  for (int w = 0; w < 4; ++w) DOUBLES_EQUAL(0.0, run.final_targets_nm[w], 0.0);
-  const emu::PlantSample& last = run.cap.stop.back();
+  for (int w = 0; w < 4; ++w) DOUBLES_EQUAL(0.0, run.loop.final_targets_nm[w], 0.0);
+  const emu::PlantSample& last = run.loop.stop.back();
   for (int w = 0; w < 4; ++w) DOUBLES_EQUAL(0.0, last.torque_applied.nm[w], 0.0);
 }
 
@@ -150,12 +102,12 @@ TEST(ControlledStop, AGentlerLimitTakesProportionallyLonger) {
   StopRun fast, slow;
   run_and_stop(fast, 2.0, 4.0);
   run_and_stop(slow, 1.0, 4.0);
-  CHECK(fast.outcome == app::LockstepOutcome::kFinished);
-  CHECK(slow.outcome == app::LockstepOutcome::kFinished);
+  CHECK(fast.loop.outcome == app::LockstepOutcome::kFinished);
+  CHECK(slow.loop.outcome == app::LockstepOutcome::kFinished);
   // The same run up to the stop; the braking phase about twice as long at half the limit (the rolling
   // resistance, up to f_r g = 0.98 m/s^2, shortens both).
-  DOUBLES_EQUAL(fast.cap.last_run.truth[model::kVx], slow.cap.last_run.truth[model::kVx], 0.0);
-  CHECK(slow.counters.braking_cycles > fast.counters.braking_cycles * 5 / 4);
-  const double v0 = std::fabs(slow.cap.last_run.truth[model::kVx]);
-  CHECK(static_cast<double>(slow.counters.braking_cycles) * 0.002 <= v0 / 1.0 + 0.006);
+  DOUBLES_EQUAL(fast.loop.last_run.truth[model::kVx], slow.loop.last_run.truth[model::kVx], 0.0);
+  CHECK(slow.loop.counters.braking_cycles > fast.loop.counters.braking_cycles * 5 / 4);
+  const double v0 = std::fabs(slow.loop.last_run.truth[model::kVx]);
+  CHECK(static_cast<double>(slow.loop.counters.braking_cycles) * 0.002 <= v0 / 1.0 + 0.006);
 }

@@ -302,3 +302,33 @@ TEST(ScenarioParser, ThePlantsVehicleIsTheNominalOneButForTheKeysItGives) {
   CHECK(error_of("plant: {rel_tol: 1e-6}\n").find("plant.rel_tol") != std::string::npos);  // only with dopri5
   STRCMP_EQUAL("", error_of("plant: {integrator: dopri5, rel_tol: 1e-6, abs_tol: [1, 1, 1, 1, 1, 1]}\n").c_str());
 }
+
+TEST(ScenarioParser, FaultsAreReadEntryByEntryAndBadEntriesNameTheKey) {
+  const auto sc = skid::sim::parse_scenario(
+      std::string(kBase) +
+          "faults: {seed: 7, drive_fault: [[1.5, 2, 8976]], heartbeat_kill: [[2, 3]], localization_jump: [[1, 0.5, "
+          "-2]], duplicate: [[0, 5, 385, 0.25]], flood: [[1, 2, 2047, 4]]}\n",
+      "test.yaml");
+  CHECK_EQUAL(7u, sc.faults.seed);
+  CHECK_EQUAL(1, sc.faults.drive_fault_count);
+  DOUBLES_EQUAL(1.5, sc.faults.drive_fault[0].t_s, 0.0);
+  DOUBLES_EQUAL(2, sc.faults.drive_fault[0].wheel, 0.0);
+  DOUBLES_EQUAL(8976, sc.faults.drive_fault[0].error_code, 0.0);
+  CHECK_EQUAL(1, sc.faults.heartbeat_kill_count);
+  DOUBLES_EQUAL(-2.0, sc.faults.localization_jump[0].dy_m, 0.0);
+  DOUBLES_EQUAL(0.25, sc.faults.duplicate[0].value, 0.0);
+  DOUBLES_EQUAL(4, sc.faults.flood[0].value, 0.0);
+  CHECK_FALSE(skid::sim::parse_scenario(kBase, "test.yaml").faults.any());
+
+  STRCMP_CONTAINS("faults.drive_fault", error_of("faults: {drive_fault: [[1, 5, 1]]}\n").c_str());
+  STRCMP_CONTAINS("[1, 4]", error_of("faults: {drive_fault: [[1, 5, 1]]}\n").c_str());
+  STRCMP_CONTAINS("faults.drive_fault", error_of("faults: {drive_fault: [[1, 2.5, 1]]}\n").c_str());
+  STRCMP_CONTAINS("whole numbers", error_of("faults: {drive_fault: [[1, 2.5, 1]]}\n").c_str());
+  STRCMP_CONTAINS("faults.duplicate", error_of("faults: {duplicate: [[1, 0.5, 385, 1]]}\n").c_str());
+  STRCMP_CONTAINS("faults.duplicate", error_of("faults: {duplicate: [[0, 1, 385, 1.5]]}\n").c_str());
+  STRCMP_CONTAINS("faults.flood", error_of("faults: {flood: [[0, 1, 385, 65]]}\n").c_str());
+  STRCMP_CONTAINS("faults.colour: unknown key", error_of("faults: {colour: 1}\n").c_str());
+  STRCMP_CONTAINS("faults.heartbeat_kill", error_of(std::string("faults: {heartbeat_kill: [") +
+                                                    "[1,1],[1,1],[1,1],[1,1],[1,1],[1,1],[1,1],[1,1],[1,1]]}\n")
+                                               .c_str());
+}

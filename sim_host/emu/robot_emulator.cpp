@@ -40,7 +40,12 @@ RobotEmulator::RobotEmulator(const sim::Scenario& sc, const canopen::RobotBusLay
     drive_[w] = std::make_unique<DriveEmulator>(layout.drive_node[w], sc.robot.motor.rated_torque_nm, o);
   }
   loc_ = std::make_unique<LocalizationEmulator>(layout.localization_node);
-  loc_->set_state(robot_.state());
+  if (!loc_frozen_) {
+    sim::State reported = robot_.state();
+    reported[model::kX] += loc_dx_m_;
+    reported[model::kY] += loc_dy_m_;
+    loc_->set_state(reported);
+  }
 }
 
 std::uint64_t RobotEmulator::master_consumer_time_us() const {
@@ -102,8 +107,7 @@ bool RobotEmulator::track(double t_s, const sim::State& x) {
   return false;
 }
 
-void RobotEmulator::sample() {
-  if (observer_ == nullptr || k_ % log_every_ != 0) return;
+PlantSample RobotEmulator::plant_sample() const {
   PlantSample s;
   s.k = k_;
   s.t_s = static_cast<double>(k_) * period_s_;
@@ -113,7 +117,12 @@ void RobotEmulator::sample() {
   s.u_applied = robot_.applied_input();
   s.friction = plant_.friction_at(s.truth);
   s.path_distance_m = path_distance_;
-  observer_->on_plant_sample(s);
+  return s;
+}
+
+void RobotEmulator::sample() {
+  if (observer_ == nullptr || k_ % log_every_ != 0) return;
+  observer_->on_plant_sample(plant_sample());
 }
 
 void RobotEmulator::track_path(double t_s) {
@@ -164,6 +173,24 @@ void RobotEmulator::on_sync(const canopen::SyncMessage& sync, canopen::FrameSink
     track_path(static_cast<double>(k_) * period_s_);
     if (ok) sample();
     fault = !ok;
+  } else if (!diverged_) {
+    // After the run's end the robot still moves while the master stops it (its braking, then the drives'
+    // quick stop): the plant goes on with the drives' targets, outside the run's metrics.
+    model::WheelTorques<double> targets{{0, 0, 0, 0}};
+    for (int w = 0; w < canopen::kWheelCount; ++w) targets.nm[w] = drive_[w]->torque_target_nm();
+    robot_.set_torque_targets(targets);
+    robot_.advance_period(period_s_, [&](double, double h, const sim::State&) {
+      const std::array<double, 4> speed = robot_.wheel_speeds_radps();
+      for (int w = 0; w < canopen::kWheelCount; ++w) position_rad_[w] += speed[static_cast<std::size_t>(w)] * h;
+      return true;
+    });
+    ++stop_k_;
+    if (observer_ != nullptr) {
+      PlantSample s = plant_sample();
+      s.k = k_ + stop_k_;
+      s.t_s = static_cast<double>(s.k) * period_s_;
+      observer_->on_stop_sample(s);
+    }
   }
   if (fault)
     for (auto& d : drive_) d->raise_fault(kEmcyPlantDiverged, sink);
@@ -173,7 +200,12 @@ void RobotEmulator::on_sync(const canopen::SyncMessage& sync, canopen::FrameSink
   const std::array<double, 4> speed = robot_.wheel_speeds_radps();
   for (int w = 0; w < canopen::kWheelCount; ++w)
     drive_[w]->set_actual(robot_.applied_torques().nm[w], speed[static_cast<std::size_t>(w)], position_rad_[w]);
-  loc_->set_state(robot_.state());
+  if (!loc_frozen_) {
+    sim::State reported = robot_.state();
+    reported[model::kX] += loc_dx_m_;
+    reported[model::kY] += loc_dy_m_;
+    loc_->set_state(reported);
+  }
 
   if (node_clock_ == nullptr) {
     for (auto& d : drive_) d->heartbeat(node_us_, sink);

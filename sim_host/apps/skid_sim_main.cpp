@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "apps/config_doc.hpp"
+#include "check/gain_check.hpp"
 #include "check/reference_check.hpp"
 #include "apps/paper_tables.hpp"
 #include "apps/run_outputs.hpp"
@@ -229,7 +230,11 @@ int cmd_check(int argc, char** argv) {
     return 2;
   }
   const skid::sim::FeasibilityReport r = skid::sim::check_reference(sc);
-  std::fputs(r.text().c_str(), stdout);
+  std::fputs(r.text(false).c_str(), stdout);
+  std::fputs("\n", stdout);
+  const skid::sim::GainReport g = skid::sim::check_gains(sc);
+  std::fputs(g.text().c_str(), stdout);
+  std::printf("\n%s; %s\n", r.verdict().c_str(), g.verdict().c_str());
   return 0;
 }
 

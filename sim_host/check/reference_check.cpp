@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "check/sample_runs.hpp"
 #include "control/wheel_allocation.hpp"
 #include "model/friction.hpp"
 #include "model/input_map.hpp"
@@ -149,28 +150,21 @@ FeasibilityReport check_reference(const Scenario& sc, const CheckOptions& option
   // Stretches per reason, merged in start order.
   for (int k = 0; k < kReasons; ++k) {
     const auto reason = static_cast<EnvelopeReason>(k);
-    bool open = false;
-    EnvelopeStretch cur;
-    for (const ReferencePoint& p : r.points) {
-      const bool bad = (p.reasons & bit(reason)) != 0;
-      if (bad) {
-        const Quantity q = quantity(sc, p, reason);
-        if (!open) {
-          cur = EnvelopeStretch{p.t_s, p.t_s, reason, q.value, q.limit, p.t_s};
-          open = true;
-        }
-        cur.t1_s = p.t_s;
+    for (const auto& [first, last] :
+         runs_where(r.points, [&](const ReferencePoint& p) { return (p.reasons & bit(reason)) != 0; })) {
+      const ReferencePoint& p0 = r.points[first];
+      const Quantity q0 = quantity(sc, p0, reason);
+      EnvelopeStretch cur{p0.t_s, r.points[last].t_s, reason, q0.value, q0.limit, p0.t_s};
+      for (std::size_t i = first; i <= last; ++i) {
+        const Quantity q = quantity(sc, r.points[i], reason);
         if (q.value - q.limit > cur.worst - cur.limit) {
           cur.worst = q.value;
           cur.limit = q.limit;
-          cur.worst_t_s = p.t_s;
+          cur.worst_t_s = r.points[i].t_s;
         }
-      } else if (open) {
-        r.stretches.push_back(cur);
-        open = false;
       }
+      r.stretches.push_back(cur);
     }
-    if (open) r.stretches.push_back(cur);
   }
   std::stable_sort(r.stretches.begin(), r.stretches.end(),
                    [](const EnvelopeStretch& a, const EnvelopeStretch& b) { return a.t0_s < b.t0_s; });
@@ -228,7 +222,7 @@ std::string FeasibilityReport::verdict() const {
   return buf + describe(stretches.front(), *this);
 }
 
-std::string FeasibilityReport::text() const {
+std::string FeasibilityReport::text(bool with_verdict) const {
   std::string s;
   char buf[256];
   std::snprintf(buf, sizeof buf,
@@ -260,7 +254,7 @@ std::string FeasibilityReport::text() const {
     }
     s += "\n";
   }
-  s += verdict() + "\n";
+  if (with_verdict) s += verdict() + "\n";
   return s;
 }
 

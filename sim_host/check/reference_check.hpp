@@ -82,8 +82,8 @@ struct FeasibilityReport {
   bool feasible() const { return stretches.empty(); }
   /// The last line: "verdict: feasible" or "verdict: infeasible from t = ... s: <reason>".
   std::string verdict() const;
-  /// The table of stretches, the peaks and the verdict, as `skid-sim check` prints it.
-  std::string text() const;
+  /// The table of stretches, the peaks and (with_verdict) the verdict, as `skid-sim check` prints it.
+  std::string text(bool with_verdict = true) const;
 };
 
 struct CheckOptions {

@@ -6,6 +6,11 @@ find_package(Threads REQUIRED)
 add_executable(skid-sim skid_sim_main.cpp)
 target_compile_definitions(skid-sim PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(skid-sim PRIVATE skid_apps_common skid_sweep skid_cli_options Threads::Threads skid_warnings)
+if(SKID_HAVE_TUNE)
+  target_sources(skid-sim PRIVATE tune_command.cpp)
+  target_compile_definitions(skid-sim PRIVATE SKID_HAVE_TUNE)
+  target_link_libraries(skid-sim PRIVATE skid_tune)
+endif()
 
 # Host generator of the MPS2 images' replay data (firmware/boards/mps2 builds it in a nested host build).
 add_executable(skid-replay-recorder replay_recorder.cpp)

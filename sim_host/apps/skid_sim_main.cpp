@@ -1,7 +1,10 @@
 // skid-sim: runs scenarios on the simulated plant and reproduces the paper's comparison.
 //
 //   skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware] [--out DIR] [--plot]
-//   skid-sim check SCENARIO_FILE                      the reference against the vehicle's envelope (docs/envelope.md)
+//                [--gains FILE]                        FILE's controllers keys over the scenario's (a tuned gains file)
+//   skid-sim check SCENARIO_FILE [--gains FILE]       the reference against the vehicle's envelope (docs/envelope.md)
+//                                                      and the IOL gains' margins along it (docs/tuning.md)
+//   skid-sim tune SCENARIO_FILE... --controller C ...  the gains searched with NLopt (docs/tuning.md)
 //   skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]
 //   skid-sim robot-config SCENARIO_FILE [--out FILE]   the scenario's robot file (for skid-fw), to stdout without --out
 //   skid-sim config-doc --check|--write MARKDOWN...    the docs' reference tables from the parameter tables
@@ -37,8 +40,12 @@
 #include "apps/scalar_comparison.hpp"
 #include "cli/cli_options.hpp"
 #include "config_file/robot_file.hpp"
+#include "scenario/gains_file.hpp"
 #include "scenario/scenario_parser.hpp"
 #include "sweep/sweep.hpp"
+#ifdef SKID_HAVE_TUNE
+#include "apps/tune_command.hpp"
+#endif
 
 #ifndef SKID_SOURCE_DIR
 #define SKID_SOURCE_DIR "."
@@ -52,8 +59,11 @@ using skid::sim::Mode;
 constexpr const char* kUsage =
     "usage:\n"
     "  skid-sim run SCENARIO_FILE [--controller iol|dfl|backstepping|all] [--mode paper|firmware]\n"
-    "                             [--out DIR] [--plot]\n"
-    "  skid-sim check SCENARIO_FILE\n"
+    "                             [--out DIR] [--plot] [--gains FILE]\n"
+    "  skid-sim check SCENARIO_FILE [--gains FILE]\n"
+    "  skid-sim tune SCENARIO_FILE... --controller iol|dfl|backstepping [--mode paper|firmware] [--evals N]\n"
+    "                [--seed S] [--box KEY=LO:HI]... [--joint mean|max] [--threads T] [--global-share F]\n"
+    "                [--no-gain-checks] [--out FILE] [--quiet]\n"
     "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
     "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n"
     "  skid-sim config-doc --check|--write MARKDOWN...\n"
@@ -132,7 +142,7 @@ int run_plot(const std::string& out_dir, const std::vector<std::string>& csv_ste
 }
 
 int cmd_run(int argc, char** argv) {
-  std::string file, controller = "all", mode = "paper", out = "out";
+  std::string file, controller = "all", mode = "paper", out = "out", gains;
   bool plot = false;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
@@ -140,6 +150,7 @@ int cmd_run(int argc, char** argv) {
     if (a == "--controller") controller = value("--controller");
     else if (a == "--mode") mode = value("--mode");
     else if (a == "--out") out = skid::cli::nonempty_option(a, value("--out"));
+    else if (a == "--gains") gains = skid::cli::nonempty_option(a, value("--gains"));
     else if (a == "--plot") plot = true;
     else if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
     else if (file.empty()) file = a;
@@ -156,6 +167,7 @@ int cmd_run(int argc, char** argv) {
   skid::sim::Scenario sc;
   try {
     sc = skid::sim::load_scenario(file);  // everything is checked before any file is written
+    if (!gains.empty()) skid::sim::apply_gains_file(sc, gains);
   } catch (const skid::sim::ScenarioError& e) {
     std::fprintf(stderr, "skid-sim: %s\n", e.what());
     return 2;
@@ -214,9 +226,13 @@ std::string run_parallel(std::size_t n, const std::function<void(std::size_t)>& 
 }
 
 int cmd_check(int argc, char** argv) {
-  std::string file;
+  std::string file, gains;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--gains") {
+      gains = skid::cli::nonempty_option(a, option_value(argc, argv, i, "--gains"));
+      continue;
+    }
     if (!a.empty() && a[0] == '-') return usage_error("unknown option " + a);
     if (!file.empty()) return usage_error("more than one scenario file given");
     file = a;
@@ -225,6 +241,7 @@ int cmd_check(int argc, char** argv) {
   skid::sim::Scenario sc;
   try {
     sc = skid::sim::load_scenario(file);
+    if (!gains.empty()) skid::sim::apply_gains_file(sc, gains);
   } catch (const skid::sim::ScenarioError& e) {
     std::fprintf(stderr, "skid-sim: %s\n", e.what());
     return 2;
@@ -659,6 +676,14 @@ int main(int argc, char** argv) {
     if (cmd == "scalars") return cmd_scalars(argc - 2, argv + 2);
     if (cmd == "sweep") return cmd_sweep(argc - 2, argv + 2);
     if (cmd == "merge") return cmd_merge(argc - 2, argv + 2);
+    if (cmd == "tune") {
+#ifdef SKID_HAVE_TUNE
+      return skid::sim::tune_command(argc - 2, argv + 2);
+#else
+      std::fprintf(stderr, "skid-sim: built without NLopt (apt-get install libnlopt-cxx-dev): no tune\n");
+      return 2;
+#endif
+    }
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::printf("%s", kUsage);
       return 0;

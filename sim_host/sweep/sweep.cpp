@@ -1,10 +1,7 @@
 #include "sweep/sweep.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +12,7 @@
 #include "config/param_table.hpp"
 #include "sim/controller_factory.hpp"
 #include "sim/run.hpp"
+#include "sweep/progress_bar.hpp"
 
 namespace skid::sim {
 namespace {
@@ -175,32 +173,6 @@ SweepRow run_one_row(const Scenario& base, const SweepSpec& spec, std::uint64_t 
   return row;
 }
 
-class Progress {
- public:
-  Progress(std::size_t total, bool on) : total_(total), on_(on), tty_(::isatty(2) == 1), t0_(Clock::now()) {}
-  void done(std::size_t n) {
-    if (!on_) return;
-    const double el = std::chrono::duration<double>(Clock::now() - t0_).count();
-    const double eta = n == 0 ? 0 : el / static_cast<double>(n) * static_cast<double>(total_ - n);
-    if (tty_) {
-      const int w = 30, filled = static_cast<int>(w * n / std::max<std::size_t>(1, total_));
-      std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs, ETA %.0f s ", filled, "##############################",
-                   w - filled, "", n, total_, eta);
-      if (n == total_) std::fprintf(stderr, "\n");
-    } else {
-      const std::size_t step = std::max<std::size_t>(1, total_ / 10);
-      if (n % step == 0 || n == total_)
-        std::fprintf(stderr, "skid-sim sweep: %zu/%zu runs, ETA %.0f s\n", n, total_, eta);
-    }
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  std::size_t total_;
-  bool on_, tty_;
-  Clock::time_point t0_;
-};
-
 }  // namespace
 
 std::vector<SweepRow> run_sweep(const Scenario& sc, const SweepSpec& spec) {
@@ -210,7 +182,7 @@ std::vector<SweepRow> run_sweep(const Scenario& sc, const SweepSpec& spec) {
   std::size_t finished = 0;
   std::mutex m;
   std::string error;
-  Progress progress(idx.size(), spec.progress);
+  ProgressBar progress(idx.size(), spec.progress, "skid-sim sweep", "runs");
   auto worker = [&] {
     for (;;) {
       const std::size_t j = next.fetch_add(1);

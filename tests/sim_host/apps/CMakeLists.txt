@@ -55,3 +55,10 @@ skid_add_vcan_test(hil_sigterm_controlled_stop IFACE vcan_hil_term TIMEOUT 300
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_sigterm.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
           $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml
   LABELS hil)
+# A tuned gains file is accepted by skid-sim run --gains and reproduces the reported RMS (docs/tuning.md).
+if(TARGET skid_tune)
+  add_test(NAME tune_gains_file_reproduces_the_reported_rms
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tune_gains_file.sh $<TARGET_FILE:skid-sim> ${PROJECT_SOURCE_DIR}/scenarios/atrv2-poly.yaml)
+  set_tests_properties(tune_gains_file_reproduces_the_reported_rms PROPERTIES LABELS "sim_host;no-qemu-user"
+                       PASS_REGULAR_EXPRESSION "PASS")
+endif()

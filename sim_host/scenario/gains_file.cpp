@@ -1,0 +1,60 @@
+#include "scenario/gains_file.hpp"
+
+#include <sstream>
+
+#include "config_file/yaml_params.hpp"
+
+namespace skid::sim {
+namespace {
+
+/// The fragment's root: one section, controllers.
+struct GainsFile {
+  control::ControllersConfig<double> controllers{};
+  static constexpr const config::ParamTable& params();
+  config::ConfigError check() const { return config::check_params(*this); }  // paths from the root: controllers.*
+};
+
+inline constexpr config::Param kGainsFileParams[] = {
+    config::section<&GainsFile::controllers>("controllers", "the controllers' keys that replace the scenario's"),
+};
+inline constexpr config::ParamTable kGainsFileTable{kGainsFileParams};
+constexpr const config::ParamTable& GainsFile::params() { return kGainsFileTable; }
+
+void apply(Scenario& sc, const YAML::Node& root, const std::string& source) {
+  GainsFile g;
+  g.controllers = sc.robot.controllers;
+  const config_file::KeyLocations where = config_file::read_params(GainsFile::params(), &g, {{root, source, ~0u}});
+  config_file::raise_if_failed(g.check(), GainsFile::params(), &g, where, source);
+  sc.robot.controllers = g.controllers;
+}
+
+}  // namespace
+
+void apply_gains_text(Scenario& sc, const std::string& yaml_text, const std::string& source) {
+  apply(sc, config_file::parse_yaml(yaml_text, source), source);
+}
+
+void apply_gains_file(Scenario& sc, const std::string& path) { apply(sc, config_file::load_yaml(path), path); }
+
+std::string gains_fragment(const control::ControllersConfig<double>& c, control::ControllerKind kind,
+                           const std::string& comment) {
+  std::string out;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) out += "# " + line + "\n";
+  out += "controllers:\n  ";
+  out += control::to_string(kind);
+  out += ":\n";
+  std::string body;
+  switch (kind) {
+    case control::ControllerKind::kIol: body = config_file::write_yaml(c.iol.params(), &c.iol); break;
+    case control::ControllerKind::kDfl: body = config_file::write_yaml(c.dfl.params(), &c.dfl); break;
+    case control::ControllerKind::kBackstepping:
+      body = config_file::write_yaml(c.backstepping.params(), &c.backstepping);
+      break;
+  }
+  std::istringstream b(body);
+  for (std::string line; std::getline(b, line);) out += "    " + line + "\n";
+  return out;
+}
+
+}  // namespace skid::sim

@@ -1,0 +1,326 @@
+#include "tune/tune.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <nlopt.hpp>
+
+#include "check/gain_check.hpp"
+#include "config/param_table.hpp"
+#include "sim/controller_factory.hpp"
+#include "sim/run.hpp"
+#include "sweep/progress_bar.hpp"
+
+namespace skid::sim {
+namespace {
+
+bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
+
+std::string prefix(control::ControllerKind kind) { return std::string("controllers.") + control::to_string(kind) + "."; }
+
+/// The table's interval of key as closed bounds (an open bound moved inwards by a relative 1e-9).
+bool table_bounds(const Scenario& sc, const std::string& key, double& lo, double& hi) {
+  Scenario copy = sc;
+  const config::ParamRef ref = config::find_param(copy, key.c_str());
+  if (!ref || ref.size() != 1) return false;
+  const config::Interval& iv = ref.param->range;
+  lo = iv.has_lo ? iv.lo : -1e6;
+  hi = iv.has_hi ? iv.hi : 1e6;
+  if (iv.has_lo && iv.lo_open) lo = lo == 0 ? 1e-9 : lo + 1e-9 * std::fabs(lo);
+  if (iv.has_hi && iv.hi_open) hi = hi - 1e-9 * std::fabs(hi);
+  return true;
+}
+
+double value_of(const Scenario& sc, const std::string& key) {
+  Scenario copy = sc;
+  return config::find_param(copy, key.c_str()).get();
+}
+
+double to_value(const TuneKey& k, double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  if (k.log) return std::exp(std::log(k.lo) + u * (std::log(k.hi) - std::log(k.lo)));
+  return k.lo + u * (k.hi - k.lo);
+}
+
+double to_unit(const TuneKey& k, double v) {
+  if (k.hi == k.lo) return 0.5;
+  const double u = k.log ? (std::log(v) - std::log(k.lo)) / (std::log(k.hi) - std::log(k.lo)) : (v - k.lo) / (k.hi - k.lo);
+  return std::clamp(u, 0.0, 1.0);
+}
+
+const char* kIolKeys[] = {"Kp[0][0]", "Kp[1][1]", "Kp[2][2]", "K0[0][0]", "K0[1][1]", "k12", "alpha1"};
+const char* kDflKeys[] = {"Kp[0][0]", "Kp[1][1]", "Kv[0][0]", "Kv[1][1]", "Ka[0][0]", "Ka[1][1]"};
+const char* kBacksteppingKeys[] = {"k1", "k2", "k3", "k4", "k6"};
+
+}  // namespace
+
+std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind kind) {
+  std::vector<const char*> names;
+  switch (kind) {
+    case control::ControllerKind::kIol: names.assign(std::begin(kIolKeys), std::end(kIolKeys)); break;
+    case control::ControllerKind::kDfl: names.assign(std::begin(kDflKeys), std::end(kDflKeys)); break;
+    case control::ControllerKind::kBackstepping:
+      names.assign(std::begin(kBacksteppingKeys), std::end(kBacksteppingKeys));
+      break;
+  }
+  std::vector<TuneKey> keys;
+  for (const char* n : names) {
+    TuneKey k;
+    k.key = prefix(kind) + n;
+    double lo = 0, hi = 0;
+    if (!table_bounds(sc, k.key, lo, hi)) throw std::logic_error("tune: no key " + k.key);
+    const double v = value_of(sc, k.key);
+    if (lo > 0 || v > 0) {
+      const double base = v > 0 ? v : hi;
+      k.lo = std::max(lo > 0 ? lo : base * 1e-3, base / 10);
+      k.hi = std::min(hi, base * 10);
+      k.log = true;
+    } else {  // a signed gain (k12): a decade either side of zero
+      const double a = std::max(1.0, std::fabs(v)) * 10;
+      k.lo = std::max(lo, -a);
+      k.hi = std::min(hi, a);
+    }
+    keys.push_back(k);
+  }
+  return keys;
+}
+
+std::string parse_box(const std::string& text, const Scenario& sc, control::ControllerKind kind, TuneKey& out) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) return "--box " + text + ": expected KEY=LO:HI";
+  out.key = text.substr(0, eq);
+  if (!starts_with(out.key, prefix(kind)))
+    return "--box " + out.key + ": only the tuned controller's keys " + prefix(kind) + "* can be searched";
+  double tlo = 0, thi = 0;  // the table's bounds; the check below is against the interval as written
+  if (!table_bounds(sc, out.key, tlo, thi)) return "--box " + out.key + ": no such single number (give one element, e.g. Kp[0][0])";
+  {
+    Scenario copy = sc;
+    const config::ParamRef ref = config::find_param(copy, out.key.c_str());
+    if (ref.param->type != config::ParamType::kNumber && ref.param->type != config::ParamType::kMatrix &&
+        ref.param->type != config::ParamType::kList)
+      return "--box " + out.key + ": not a number";
+  }
+  const std::string range = text.substr(eq + 1);
+  const std::size_t colon = range.find(':');
+  char* end = nullptr;
+  if (colon == std::string::npos) return "--box " + out.key + ": expected LO:HI after '=' (got '" + range + "')";
+  const std::string a = range.substr(0, colon), b = range.substr(colon + 1);
+  out.lo = std::strtod(a.c_str(), &end);
+  const bool ok_a = !a.empty() && end == a.c_str() + a.size();
+  out.hi = std::strtod(b.c_str(), &end);
+  const bool ok_b = !b.empty() && end == b.c_str() + b.size();
+  if (!ok_a || !ok_b || !std::isfinite(out.lo) || !std::isfinite(out.hi))
+    return "--box " + out.key + ": expected LO:HI after '=' (got '" + range + "')";
+  if (!(out.lo <= out.hi)) return "--box " + out.key + ": LO must be <= HI (got '" + range + "')";
+  Scenario copy = sc;
+  const config::ParamRef ref = config::find_param(copy, out.key.c_str());
+  if (!ref.param->range.contains(out.lo) || !ref.param->range.contains(out.hi))
+    return "--box " + out.key + ": LO and HI must lie in " + ref.param->range.text + " (got '" + range + "')";
+  out.log = out.lo > 0;
+  return "";
+}
+
+std::string apply_values(Scenario& sc, const std::vector<TuneKey>& keys, const std::vector<double>& values) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    // The default keys of a matrix are its diagonal entries, which keep a symmetric matrix symmetric.
+    config::find_param(sc, keys[i].key.c_str()).set(values[i]);
+  }
+  const config::ConfigError e = sc.robot.controllers.check();
+  if (!e.ok()) {
+    char path[128];
+    e.write_path(path, sizeof path);
+    return std::string("controllers.") + path + " must be " + (e.allowed ? e.allowed : "valid");
+  }
+  return "";
+}
+
+ScenarioCost scenario_cost(const Scenario& sc, control::ControllerKind kind, Mode mode, const CostWeights& w,
+                           bool gain_checks) {
+  ScenarioCost c;
+  c.scenario = sc.robot.name;
+  auto ctrl = make_controller(sc, kind);
+  const RunResult r = run_scenario(sc, mode, *ctrl, nullptr);
+  c.completed = r.completed;
+  c.failure = r.failure;
+  const double T = sc.robot.duration_s;
+  if (!r.completed) {
+    c.cost = w.failure_m * (2 - std::clamp(r.t_end_s / T, 0.0, 1.0));
+    return c;
+  }
+  const model::VehicleParams<double>& vp = sc.robot.vehicle;
+  const double mg = vp.mass_kg * vp.gravity_mps2;
+  c.rms_position_m = std::hypot(r.rms[0], r.rms[1]);
+  c.saturated_share = r.saturated_s / T;
+  c.effort = r.peak_abs_F1_n / mg + r.peak_abs_F2_nm / (mg * vp.tau_m);
+  if (gain_checks && kind == control::ControllerKind::kIol) {
+    GainCheckOptions o;
+    o.step_s = std::max(o.step_s, T / 400);
+    const GainReport g = check_gains(sc, o);
+    const GainReason which = mode == Mode::kFirmware ? GainReason::kSampledLoop : GainReason::kClosedLoop;
+    std::size_t bad = 0;
+    for (const GainPoint& p : g.points) bad += (p.reasons >> static_cast<unsigned>(which)) & 1u;
+    c.no_margin_share = g.points.empty() ? 0 : static_cast<double>(bad) / static_cast<double>(g.points.size());
+  }
+  c.cost = c.rms_position_m + w.saturation_m * c.saturated_share + w.effort_m * c.effort + w.margin_m * c.no_margin_share;
+  return c;
+}
+
+double joint_cost(const std::vector<ScenarioCost>& terms, bool joint_max) {
+  double sum = 0, worst = 0;
+  for (const ScenarioCost& t : terms) {
+    sum += t.cost;
+    worst = std::max(worst, t.cost);
+  }
+  return joint_max ? worst : sum / static_cast<double>(std::max<std::size_t>(1, terms.size()));
+}
+
+namespace {
+
+class Objective {
+ public:
+  explicit Objective(const TuneSpec& spec)
+      : spec_(spec), progress_(static_cast<std::size_t>(spec.evals), spec.progress, "skid-sim tune", "evaluations") {}
+
+  /// The joint cost at the unit point u; records the best.
+  double operator()(const std::vector<double>& u) {
+    std::vector<double> v(u.size());
+    for (std::size_t i = 0; i < u.size(); ++i) v[i] = to_value(spec_.keys[i], u[i]);
+    std::vector<ScenarioCost> terms = evaluate(v);
+    const double J = joint_cost(terms, spec_.joint_max);
+    ++count_;
+    if (count_ == 1 || J < best_cost_) {
+      best_cost_ = J;
+      best_ = v;
+      best_terms_ = terms;
+    }
+    char extra[64];
+    std::snprintf(extra, sizeof extra, "best cost %.5g", best_cost_);
+    progress_.done(static_cast<std::size_t>(std::min(count_, spec_.evals)), extra);
+    return J;
+  }
+
+  std::vector<ScenarioCost> evaluate(const std::vector<double>& v) const {
+    const std::size_t n = spec_.scenarios.size();
+    std::vector<ScenarioCost> terms(n);
+    std::vector<std::string> errors(n);
+    auto job = [&](std::size_t i) {
+      Scenario sc = spec_.scenarios[i];
+      const std::string refused = apply_values(sc, spec_.keys, v);
+      if (!refused.empty()) {
+        terms[i].scenario = sc.robot.name;
+        terms[i].failure = "gains refused: " + refused;
+        terms[i].cost = 3 * spec_.weights.failure_m;
+        return;
+      }
+      try {
+        terms[i] = scenario_cost(sc, spec_.controller, spec_.mode, spec_.weights, spec_.gain_checks);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+    };
+    const unsigned nt = std::max(1u, std::min<unsigned>(spec_.threads, static_cast<unsigned>(n)));
+    std::size_t next = 0;
+    std::mutex m;
+    auto worker = [&] {
+      for (;;) {
+        std::size_t i;
+        {
+          std::lock_guard<std::mutex> lock(m);
+          if (next >= n) return;
+          i = next++;
+        }
+        job(i);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t + 1 < nt; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    for (const std::string& e : errors)
+      if (!e.empty()) throw std::runtime_error(e);
+    return terms;
+  }
+
+  int count() const { return count_; }
+  double best_cost() const { return best_cost_; }
+  const std::vector<double>& best() const { return best_; }
+  const std::vector<ScenarioCost>& best_terms() const { return best_terms_; }
+  bool exhausted() const { return count_ >= spec_.evals; }
+
+ private:
+  const TuneSpec& spec_;
+  ProgressBar progress_;
+  int count_ = 0;
+  double best_cost_ = 0;
+  std::vector<double> best_;
+  std::vector<ScenarioCost> best_terms_;
+};
+
+double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;  // derivative-free algorithms only
+  auto* obj = static_cast<Objective*>(data);
+  if (obj->exhausted()) throw nlopt::forced_stop();
+  return (*obj)(std::vector<double>(x, x + n));
+}
+
+void run_stage(nlopt::algorithm algo, std::vector<double>& u, int maxeval, Objective& obj, double step) {
+  if (maxeval <= 0) return;
+  nlopt::opt opt(algo, static_cast<unsigned>(u.size()));
+  opt.set_lower_bounds(std::vector<double>(u.size(), 0.0));
+  opt.set_upper_bounds(std::vector<double>(u.size(), 1.0));
+  opt.set_min_objective(nlopt_objective, &obj);
+  opt.set_maxeval(maxeval);
+  if (step > 0) opt.set_initial_step(step);
+  double f = 0;
+  try {
+    opt.optimize(u, f);
+  } catch (const nlopt::forced_stop&) {
+  } catch (const nlopt::roundoff_limited&) {
+  }
+}
+
+}  // namespace
+
+TuneResult tune(const TuneSpec& spec) {
+  if (spec.scenarios.empty()) throw std::invalid_argument("tune needs at least one scenario");
+  if (spec.keys.empty()) throw std::invalid_argument("tune needs at least one key");
+  const std::size_t n = spec.keys.size();
+  TuneResult res;
+  for (const TuneKey& k : spec.keys) res.hand.push_back(value_of(spec.scenarios.front(), k.key));
+  std::vector<double> u(n);
+  for (std::size_t i = 0; i < n; ++i) u[i] = to_unit(spec.keys[i], res.hand[i]);
+  Objective obj(spec);
+  // The hand-set gains (clipped into the boxes) first: the reference cost, and a member of the population.
+  res.hand_terms = obj.evaluate(res.hand);
+  res.hand_cost = joint_cost(res.hand_terms, spec.joint_max);
+  obj(u);
+  nlopt::srand(spec.seed);
+  const int global = std::max(0, static_cast<int>(std::lround(spec.global_share * spec.evals)) - 1);
+  std::vector<double> ug = u;
+  run_stage(nlopt::GN_CRS2_LM, ug, global, obj, 0);
+  res.global_evaluations = obj.count();
+  std::vector<double> ul(n);
+  for (std::size_t i = 0; i < n; ++i) ul[i] = to_unit(spec.keys[i], obj.best()[i]);
+  run_stage(n >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, ul, spec.evals - obj.count(), obj, 0.05);
+  res.evaluations = obj.count();
+  if (obj.best_cost() < res.hand_cost) {
+    res.best = obj.best();
+    res.best_cost = obj.best_cost();
+    res.best_terms = obj.best_terms();
+  } else {  // nothing beat the hand-set gains as given (their clipped copy included)
+    res.best = res.hand;
+    res.best_cost = res.hand_cost;
+    res.best_terms = res.hand_terms;
+  }
+  Scenario sc = spec.scenarios.front();
+  const std::string refused = apply_values(sc, spec.keys, res.best);
+  if (!refused.empty()) throw std::logic_error("tune: the best gains are refused: " + refused);
+  res.tuned = sc.robot.controllers;
+  return res;
+}
+
+}  // namespace skid::sim

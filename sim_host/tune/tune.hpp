@@ -1,0 +1,101 @@
+// `skid-sim tune`: a search of one controller's gains over one or several scenarios (docs/tuning.md).
+//
+// The gains are the entries of the controller's parameter table (controllers.<c>.*) named by TuneKey; each lies in
+// a box within the table's interval, searched in log space when the box is positive (the gains act by their order
+// of magnitude), linearly otherwise. The search runs on the unit cube [0, 1]^n mapped onto the boxes, in two stages
+// with NLopt: a derivative-free global stage (GN_CRS2_LM, controlled random search with local mutation, from a
+// population that contains the hand-set gains) for a share of the evaluation budget, then a local stage
+// (LN_BOBYQA; LN_SBPLX for one key) from the best point found, for the rest. The result is never worse than the
+// hand-set gains: the best point evaluated is kept.
+//
+// The cost of one scenario (CostWeights; lengths in metres so that the terms add):
+//   J = RMS |p~_xy| + w_sat * t_saturated / T_run + w_effort * (max |F1| / (m g) + max |F2| / (m g tau))
+//       + w_margin * (share of the reference where the gain checks find growth: the sampled loop in firmware mode,
+//         the continuous loop in paper mode; IOL only)
+// A run that diverges or stops costs failure_m * (2 - t_end / T_run) (large, finite, and smaller the longer it
+// lasted); gains that the table's ranges or rules refuse cost 3 failure_m. Over several scenarios
+// the cost is their mean (robust tuning on average) or, with joint_max, their largest (the worst case).
+// Every evaluation is deterministic; the global stage's random draws are NLopt's, seeded with the seed: the same
+// command gives the same gains.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "control/controllers_config.hpp"
+#include "control/tracking_controller.hpp"
+#include "scenario/scenario.hpp"
+
+namespace skid::sim {
+
+struct TuneKey {
+  std::string key;  ///< the scenario file's dotted path, e.g. controllers.iol.Kp[0][0]
+  double lo = 0, hi = 0;
+  bool log = false;  ///< searched in log space (lo > 0)
+};
+
+struct CostWeights {
+  double saturation_m = 0.05;  ///< w_sat [m] per unit share of the run saturated
+  double effort_m = 0.005;     ///< w_effort [m] per unit of the normalised peak forces
+  double margin_m = 0.1;       ///< w_margin [m] per unit share of the reference without margin
+  double failure_m = 100;      ///< the cost scale of a run that stops [m]
+};
+
+/// The terms of one scenario's cost.
+struct ScenarioCost {
+  std::string scenario;
+  bool completed = false;
+  std::string failure;
+  double rms_position_m = 0;  ///< RMS |p~_xy| over metrics.rms_window_s
+  double saturated_share = 0, effort = 0, no_margin_share = 0;
+  double cost = 0;
+};
+
+struct TuneSpec {
+  std::vector<Scenario> scenarios;
+  control::ControllerKind controller = control::ControllerKind::kIol;
+  Mode mode = Mode::kPaper;
+  std::vector<TuneKey> keys;
+  CostWeights weights;
+  int evals = 200;               ///< evaluation budget of both stages (the hand-set gains' evaluation included)
+  double global_share = 0.6;     ///< the global stage's share of it
+  std::uint64_t seed = 1;
+  unsigned threads = 2;          ///< scenarios evaluated in parallel
+  bool joint_max = false;        ///< the largest cost over the scenarios instead of their mean
+  bool gain_checks = true;       ///< the margin term (IOL)
+  bool progress = true;          ///< the progress bar on stderr
+};
+
+struct TuneResult {
+  std::vector<double> hand, best;  ///< the keys' values: the hand-set (of the first scenario) and the tuned
+  double hand_cost = 0, best_cost = 0;
+  std::vector<ScenarioCost> hand_terms, best_terms;  ///< per scenario
+  int evaluations = 0;
+  int global_evaluations = 0;
+  control::ControllersConfig<double> tuned;  ///< the first scenario's controllers with the tuned values
+};
+
+/// The default keys of a controller and their boxes: the gains of its table (IOL: the diagonals of Kp and K0,
+/// k12, alpha1; DFL: the diagonals of Kp, Kv, Ka; backstepping: k1, k2, k3, k4, k6), each box the decade on either
+/// side of the scenario's value within the table's interval ([v / 10, 10 v]; k12: [-10 |v|, 10 |v|]).
+std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind kind);
+
+/// Parses KEY=LO:HI (KEY a number of controllers.<kind>.*, LO <= HI within the table's interval) into out;
+/// "" or why not, naming the key.
+std::string parse_box(const std::string& text, const Scenario& sc, control::ControllerKind kind, TuneKey& out);
+
+/// The scenario with the keys set to values; "" or why the result is refused (the key and its rule).
+std::string apply_values(Scenario& sc, const std::vector<TuneKey>& keys, const std::vector<double>& values);
+
+/// One scenario's cost with its controllers as they are.
+ScenarioCost scenario_cost(const Scenario& sc, control::ControllerKind kind, Mode mode, const CostWeights& w,
+                           bool gain_checks);
+
+/// The joint cost of per-scenario costs (mean, or largest with joint_max).
+double joint_cost(const std::vector<ScenarioCost>& terms, bool joint_max);
+
+/// Runs the two stages. Throws std::invalid_argument on a spec that cannot run (no scenario, no key).
+TuneResult tune(const TuneSpec& spec);
+
+}  // namespace skid::sim

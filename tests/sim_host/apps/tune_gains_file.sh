@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# skid-sim tune writes a gains file that skid-sim run --gains accepts, and the run prints the position RMS the tuner
+# reported for the tuned gains; the tuned cost is below the hand-set one on this short scenario.
+#   tune_gains_file.sh SKID_SIM SCENARIO
+set -euo pipefail
+sim=$1 scenario=$2
+work=$(mktemp -d "${TMPDIR:-/tmp}/tune_gains.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+sed 's/^duration_s: .*/duration_s: 6/; s/rms_window_s: \[.*\]/rms_window_s: [0, 6]/; s/path_window_s: \[.*\]/path_window_s: [0, 6]/' \
+  "$scenario" > "$work/short.yaml"
+"$sim" tune "$work/short.yaml" --controller iol --mode firmware --evals 16 --seed 3 --quiet --out "$work/iol.yaml" \
+  > "$work/tune.txt"
+line=$(grep 'RMS |p~_xy| hand-set' "$work/tune.txt")
+hand=$(sed -E 's/.*; cost ([0-9.e+-]+) -> .*/\1/' <<< "$line")
+cost=$(sed -E 's/.*; cost [0-9.e+-]+ -> ([0-9.e+-]+)$/\1/' <<< "$line")
+tuned=$(sed -E 's/.*tuned ([0-9.e+-]+) m.*/\1/' <<< "$line")
+"$sim" run "$work/short.yaml" --gains "$work/iol.yaml" --controller iol --mode firmware --out "$work/run" > "$work/run.txt"
+ran=$(sed -nE 's/.*RMS \|z - z_r\(t\)\| ([0-9.]+) m.*/\1/p' "$work/run.txt")
+python3 - "$hand" "$cost" "$tuned" "$ran" <<'PY'
+import sys
+hand, cost, tuned, ran = map(float, sys.argv[1:])
+if abs(tuned - ran) > 6e-5:
+    sys.exit(f"tune_gains_file: the run's RMS {ran} is not the reported {tuned}")
+if not cost < hand:
+    sys.exit(f"tune_gains_file: tuned cost {cost} not below the hand-set {hand}")
+PY
+echo "tune_gains_file: PASS"

@@ -1,0 +1,128 @@
+// skid-sim tune: on a short firmware-mode scenario a small budget lowers the cost below the hand-set gains'; the
+// gains file it writes, read back over the scenario, gives the reported cost exactly; the same seed gives the same
+// gains; the boxes follow the parameter tables; a gains file changes only the keys it gives.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "scenario/gains_file.hpp"
+#include "scenario/scenario_parser.hpp"
+#include "tune/tune.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace skid;
+
+namespace {
+
+/// atrv2-poly cut to its first 6 s (the robot starts 0.1 rad off the heading).
+sim::Scenario short_poly() {
+  sim::Scenario sc = sim::load_scenario(SKID_SOURCE_DIR "/scenarios/atrv2-poly.yaml");
+  sc.robot.duration_s = 6;
+  sc.metrics.rms_window_s = {0, 6};
+  sc.metrics.path_window_s = {0, 6};
+  CHECK_TRUE(sc.check().ok());
+  return sc;
+}
+
+sim::TuneSpec spec_for(const sim::Scenario& sc, control::ControllerKind kind, int evals) {
+  sim::TuneSpec s;
+  s.scenarios = {sc};
+  s.controller = kind;
+  s.mode = sim::Mode::kFirmware;
+  s.keys = sim::default_keys(sc, kind);
+  s.evals = evals;
+  s.seed = 7;
+  s.threads = 1;
+  s.progress = false;
+  return s;
+}
+
+}  // namespace
+
+TEST_GROUP(Tune){};
+
+TEST(Tune, ABudgetLowersTheCostAndTheGainsFileReproducesIt) {
+  const sim::Scenario sc = short_poly();
+  const sim::TuneSpec spec = spec_for(sc, control::ControllerKind::kIol, 24);
+  const sim::TuneResult r = sim::tune(spec);
+  CHECK_EQUAL(24, r.evaluations);
+  CHECK_TRUE(r.best_cost < r.hand_cost);
+  // The hand-set cost is the scenario's own.
+  const sim::ScenarioCost hand = sim::scenario_cost(sc, control::ControllerKind::kIol, spec.mode, spec.weights, true);
+  DOUBLES_EQUAL(hand.cost, r.hand_cost, 0);
+  // The gains file over the scenario gives the tuned cost, to the bit.
+  sim::Scenario again = sc;
+  sim::apply_gains_text(again, sim::gains_fragment(r.tuned, control::ControllerKind::kIol, "tuned"), "tuned.yaml");
+  const sim::ScenarioCost tuned = sim::scenario_cost(again, control::ControllerKind::kIol, spec.mode, spec.weights, true);
+  DOUBLES_EQUAL(r.best_cost, tuned.cost, 0);
+  DOUBLES_EQUAL(r.best_terms.front().rms_position_m, tuned.rms_position_m, 0);
+}
+
+TEST(Tune, TheSameSeedGivesTheSameGains) {
+  const sim::Scenario sc = short_poly();
+  const sim::TuneSpec spec = spec_for(sc, control::ControllerKind::kBackstepping, 12);
+  const sim::TuneResult a = sim::tune(spec);
+  const sim::TuneResult b = sim::tune(spec);
+  CHECK_EQUAL(a.best.size(), b.best.size());
+  for (std::size_t i = 0; i < a.best.size(); ++i) DOUBLES_EQUAL(a.best[i], b.best[i], 0);
+  DOUBLES_EQUAL(a.best_cost, b.best_cost, 0);
+}
+
+TEST(Tune, JointCostIsTheMeanOrTheLargest) {
+  std::vector<sim::ScenarioCost> t(3);
+  t[0].cost = 1;
+  t[1].cost = 4;
+  t[2].cost = 2.5;
+  DOUBLES_EQUAL(2.5, sim::joint_cost(t, false), 1e-15);
+  DOUBLES_EQUAL(4, sim::joint_cost(t, true), 0);
+}
+
+TEST(Tune, BoxesComeFromTheTables) {
+  const sim::Scenario sc = short_poly();
+  const std::vector<sim::TuneKey> keys = sim::default_keys(sc, control::ControllerKind::kIol);
+  // Kp = 4 I: [0.4, 40] in log space; k12 = -10: [-100, 100] linear (the table allows negative values).
+  STRCMP_EQUAL("controllers.iol.Kp[0][0]", keys.front().key.c_str());
+  DOUBLES_EQUAL(0.4, keys.front().lo, 1e-12);
+  DOUBLES_EQUAL(40, keys.front().hi, 1e-12);
+  CHECK_TRUE(keys.front().log);
+  bool k12 = false;
+  for (const auto& k : keys)
+    if (k.key == "controllers.iol.k12") {
+      k12 = true;
+      DOUBLES_EQUAL(-100, k.lo, 0);
+      DOUBLES_EQUAL(100, k.hi, 0);
+      CHECK_FALSE(k.log);
+    }
+  CHECK_TRUE(k12);
+  sim::TuneKey k;
+  STRCMP_EQUAL("", sim::parse_box("controllers.iol.K0[1][1]=2:30", sc, control::ControllerKind::kIol, k).c_str());
+  DOUBLES_EQUAL(2, k.lo, 0);
+  DOUBLES_EQUAL(30, k.hi, 0);
+  STRCMP_EQUAL("--box controllers.iol.K0[1][1]: LO and HI must lie in (0, 1e4] (got '0:30')",
+               sim::parse_box("controllers.iol.K0[1][1]=0:30", sc, control::ControllerKind::kIol, k).c_str());
+  STRCMP_EQUAL("--box controllers.dfl.Kp[0][0]: only the tuned controller's keys controllers.iol.* can be searched",
+               sim::parse_box("controllers.dfl.Kp[0][0]=1:2", sc, control::ControllerKind::kIol, k).c_str());
+  STRCMP_EQUAL("--box controllers.iol.alpha1: LO must be <= HI (got '3:1')",
+               sim::parse_box("controllers.iol.alpha1=3:1", sc, control::ControllerKind::kIol, k).c_str());
+}
+
+TEST(Tune, GainsFileChangesOnlyTheKeysItGives) {
+  sim::Scenario sc = short_poly();
+  const control::ControllersConfig<double> before = sc.robot.controllers;
+  sim::apply_gains_text(sc, "controllers:\n  iol: {K0: [20, 30]}\n", "g.yaml");
+  DOUBLES_EQUAL(20, sc.robot.controllers.iol.K0(0, 0), 0);
+  DOUBLES_EQUAL(30, sc.robot.controllers.iol.K0(1, 1), 0);
+  DOUBLES_EQUAL(before.iol.Kp(0, 0), sc.robot.controllers.iol.Kp(0, 0), 0);
+  DOUBLES_EQUAL(before.dfl.Kp(0, 0), sc.robot.controllers.dfl.Kp(0, 0), 0);
+  // A bad key or value is refused, naming it from the file's root; the scenario keeps its gains.
+  try {
+    sim::apply_gains_text(sc, "controllers:\n  iol: {K0: [0, 1]}\n", "bad.yaml");
+    FAIL("accepted K0 = 0");
+  } catch (const sim::ScenarioError& e) {
+    CHECK_TRUE(std::string(e.what()).find("controllers.iol.K0") != std::string::npos);
+  }
+  DOUBLES_EQUAL(20, sc.robot.controllers.iol.K0(0, 0), 0);
+  CHECK_THROWS(sim::ScenarioError, sim::apply_gains_text(sc, "controllers:\n  iol: {Kq: 1}\n", "bad.yaml"));
+  CHECK_THROWS(sim::ScenarioError, sim::apply_gains_text(sc, "trajectory: {type: sine}\n", "bad.yaml"));
+}

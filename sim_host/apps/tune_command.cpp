@@ -54,6 +54,12 @@ int tune_command(int argc, char** argv) {
       else if (a == "--global-share")
         spec.global_share = cli::number_option(a, value("--global-share"), config::Interval{"[0, 1]", 0, 1, true, true});
       else if (a == "--no-gain-checks") spec.gain_checks = false;
+      else if (a == "--w-saturation")
+        spec.weights.saturation_m = cli::number_option(a, value("--w-saturation"), config::Interval{"[0, 1e3]", 0, 1e3, true, true});
+      else if (a == "--w-effort")
+        spec.weights.effort_m = cli::number_option(a, value("--w-effort"), config::Interval{"[0, 1e3]", 0, 1e3, true, true});
+      else if (a == "--w-margin")
+        spec.weights.margin_m = cli::number_option(a, value("--w-margin"), config::Interval{"[0, 1e3]", 0, 1e3, true, true});
       else if (a == "--out") out = cli::nonempty_option(a, value("--out"));
       else if (a == "--quiet") spec.progress = false;
       else if (!a.empty() && a[0] == '-') return usage("unknown option " + a);

@@ -209,6 +209,22 @@ void ControlNode::report_startup_error(std::uint64_t now_us) {
   }
 }
 
+bool ControlNode::follow_startup(std::uint64_t now_us) {
+  report_skipped_objects(now_us);
+  if (startup_.failed()) {
+    report_startup_error(now_us);
+    report_refused(now_us);
+    return false;
+  }
+  if (startup_.sync_required() && !sync_.running()) {
+    sync_.start(now_us);
+    network_started_ = true;
+  }
+  // Only a drive's statusword frame makes the sequencer operational; the supervisor's transition is idempotent.
+  if (startup_.operational()) supervisor_.startup_complete(now_us);
+  return true;
+}
+
 void ControlNode::report_skipped_objects(std::uint64_t now_us) {
   for (; skipped_reported_ < startup_.skipped_count(); ++skipped_reported_) {
     const canopen::SkippedObject& s = startup_.skipped()[skipped_reported_];
@@ -427,17 +443,7 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
     } else {
       startup_.on_frame(frame, now_us, tx_);
     }
-    report_skipped_objects(now_us);
-    if (startup_.failed()) {
-      report_startup_error(now_us);
-      report_refused(now_us);
-      return;
-    }
-    if (startup_.sync_required() && !sync_.running()) {
-      sync_.start(now_us);
-      network_started_ = true;
-    }
-    if (startup_.operational()) supervisor_.startup_complete(now_us);
+    if (!follow_startup(now_us)) return;
   }
 
   if (phase_ == NodePhase::kStopping && stop_.decelerating() && sync_number_ > 0 && !cycle_done_) {
@@ -507,16 +513,7 @@ void ControlNode::on_time(std::uint64_t now_us) {
     ++counters_.master_heartbeats;
   if (phase_ == NodePhase::kStartup) {
     startup_.process(now_us, tx_);
-    report_skipped_objects(now_us);
-    if (startup_.failed()) {
-      report_startup_error(now_us);
-      report_refused(now_us);
-      return;
-    }
-    if (startup_.sync_required() && !sync_.running()) {
-      sync_.start(now_us);
-      network_started_ = true;
-    }
+    if (!follow_startup(now_us)) return;
   }
   if (running_ && active()) {
     canopen::HeartbeatEvent ev[canopen::kWheelCount + 1];

@@ -237,6 +237,9 @@ class ControlNode {
   void report(FaultCode code, std::uint8_t node, std::uint32_t detail, std::uint32_t aux, std::uint64_t now_us);
   void report_startup_error(std::uint64_t now_us);
   void report_skipped_objects(std::uint64_t now_us);
+  /// After the start-up sequencer ran (on a frame or on the clock): reports what it skipped and a failure, starts
+  /// SYNC when it asks for it, tells the supervisor when it is done. False when the start-up failed.
+  bool follow_startup(std::uint64_t now_us);
   void on_heartbeat_event(const canopen::HeartbeatEvent& ev, std::uint64_t now_us);
   /// Follows the supervisor: begins the stop sequence when it entered kStopping, escalates it.
   void follow_supervisor(std::uint64_t now_us);

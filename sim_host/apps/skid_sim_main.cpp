@@ -96,6 +96,19 @@ using UsageError = skid::cli::OptionError;
 using skid::cli::option_value;
 
 /// Creates the output directory (and its parents); prints why not and returns false on failure.
+/// The one scenario of a subcommand, with a gains file over it if given; false after printing the error (the
+/// subcommand then exits 2, nothing written).
+bool load_one_scenario(const std::string& file, const std::string& gains, skid::sim::Scenario& sc) {
+  try {
+    sc = skid::sim::load_scenario(file);
+    if (!gains.empty()) skid::sim::apply_gains_file(sc, gains);
+    return true;
+  } catch (const skid::sim::ScenarioError& e) {
+    std::fprintf(stderr, "skid-sim: %s\n", e.what());
+    return false;
+  }
+}
+
 bool make_output_dir(const std::string& dir) {
   std::string err;
   if (make_dir(dir, err)) return true;
@@ -165,13 +178,7 @@ int cmd_run(int argc, char** argv) {
   if (mode != "paper" && mode != "firmware") return usage_error("--mode must be paper or firmware (got '" + mode + "')");
 
   skid::sim::Scenario sc;
-  try {
-    sc = skid::sim::load_scenario(file);  // everything is checked before any file is written
-    if (!gains.empty()) skid::sim::apply_gains_file(sc, gains);
-  } catch (const skid::sim::ScenarioError& e) {
-    std::fprintf(stderr, "skid-sim: %s\n", e.what());
-    return 2;
-  }
+  if (!load_one_scenario(file, gains, sc)) return 2;  // everything is checked before any file is written
   if (mode == "firmware") warn_beyond_bus(sc);
   if (!make_output_dir(out)) return 1;
   if (mode == "firmware") {
@@ -239,13 +246,7 @@ int cmd_check(int argc, char** argv) {
   }
   if (file.empty()) return usage_error("check needs a SCENARIO_FILE");
   skid::sim::Scenario sc;
-  try {
-    sc = skid::sim::load_scenario(file);
-    if (!gains.empty()) skid::sim::apply_gains_file(sc, gains);
-  } catch (const skid::sim::ScenarioError& e) {
-    std::fprintf(stderr, "skid-sim: %s\n", e.what());
-    return 2;
-  }
+  if (!load_one_scenario(file, gains, sc)) return 2;
   const skid::sim::FeasibilityReport r = skid::sim::check_reference(sc);
   std::fputs(r.text(false).c_str(), stdout);
   std::fputs("\n", stdout);
@@ -438,12 +439,7 @@ int cmd_robot_config(int argc, char** argv) {
   }
   if (file.empty()) return usage_error("robot-config needs a SCENARIO_FILE");
   skid::sim::Scenario sc;
-  try {
-    sc = skid::sim::load_scenario(file);
-  } catch (const skid::sim::ScenarioError& e) {
-    std::fprintf(stderr, "skid-sim: %s\n", e.what());
-    return 2;
-  }
+  if (!load_one_scenario(file, "", sc)) return 2;
   warn_beyond_bus(sc);
   const std::string text = skid::config_file::robot_config_yaml(
       sc.robot, "Robot configuration of the scenario " + file + ", written by skid-sim robot-config.\n"
@@ -596,12 +592,7 @@ int cmd_sweep(int argc, char** argv) {
     }
   }
   skid::sim::Scenario sc;
-  try {
-    sc = skid::sim::load_scenario(spec.scenario_file);
-  } catch (const skid::sim::ScenarioError& e) {
-    std::fprintf(stderr, "skid-sim: %s\n", e.what());
-    return 2;
-  }
+  if (!load_one_scenario(spec.scenario_file, "", sc)) return 2;
   for (const auto& v : vary) {
     skid::sim::VaryRange r;
     const std::string err = skid::sim::parse_vary(v, sc, r);

@@ -79,12 +79,20 @@ Eigen::Matrix<double, N, N> jacobian(const Eigen::Matrix<double, N, 1>& x0, doub
   return J;
 }
 
-template <int N>
-std::vector<std::complex<double>> eigenvalues(const Eigen::Matrix<double, N, N>& A) {
-  const Eigen::EigenSolver<Eigen::Matrix<double, N, N>> es(A, false);
+// The decompositions run on dynamic-size matrices: one instantiation of each serves every size here (the
+// fixed-size ones made this file take minutes to compile); the check runs at start-up, not in a loop.
+std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& A) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
   std::vector<std::complex<double>> v;
-  for (int i = 0; i < N; ++i) v.push_back(es.eigenvalues()[i]);
+  for (Eigen::Index i = 0; i < A.rows(); ++i) v.push_back(es.eigenvalues()[i]);
   return v;
+}
+
+/// Singular values, largest first.
+Eigen::VectorXd singular_values(const Eigen::MatrixXd& A) { return Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues(); }
+
+Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& A) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues();
 }
 
 double max_real_part(const std::vector<std::complex<double>>& ev) {
@@ -196,7 +204,7 @@ std::vector<std::complex<double>> closed_loop_eigenvalues(const control::Control
   const model::StateVector<double> xr = reference_state(model.vehicle, ref);
   // x_dot = f(x, u(ref, x)) of (1), (4)-(7) with (15), (25), linearised at the reference state.
   const Mat6 A = jacobian<6>(xr, fd_step, [&](const Vec6& x) { return Vec6(plant_rate(model, x, law(ctrl, ref, x))); });
-  return eigenvalues<6>(A);
+  return eigenvalues(A);
 }
 
 std::vector<std::complex<double>> sampled_loop_eigenvalues(const control::ControllerModel<double>& model,
@@ -210,7 +218,7 @@ std::vector<std::complex<double>> sampled_loop_eigenvalues(const control::Contro
     // x_k -> x_{k+1}: u(ref(t_k), x_k) held over the period (zero-order hold).
     const Mat6 M = jacobian<6>(
         xr, fd_step, [&](const Vec6& x) { return Vec6(plant_over(model, x, law(ctrl, ref, x), period_s, h_max)); });
-    return eigenvalues<6>(M);
+    return eigenvalues(M);
   }
   // (x_k, u_{k-1}) -> (x_{k+1}, u_k): the torques computed from x_k act over the next period.
   using Vec8 = Eigen::Matrix<double, 8, 1>;
@@ -222,7 +230,7 @@ std::vector<std::complex<double>> sampled_loop_eigenvalues(const control::Contro
     out << plant_over(model, x, z.tail<2>(), period_s, h_max), law(ctrl, ref, x);
     return out;
   });
-  return eigenvalues<8>(M);
+  return eigenvalues(M);
 }
 
 GainReport check_gains(const Scenario& sc, const GainCheckOptions& options) {
@@ -240,11 +248,11 @@ GainReport check_gains(const Scenario& sc, const GainCheckOptions& options) {
   const double m = model.vehicle.mass_kg, J = model.vehicle.inertia_kgm2;
   Eigen::Matrix2d KG;  // K G of (24): G = [1/m 0; 0 1/J; 0 0] of (21)
   KG << g.k11 / m, g.k12 / J, -g.k12 / m, g.k22 / J;
-  const Eigen::JacobiSVD<Eigen::Matrix2d> svd_kg(KG);
-  r.KG_sigma_min = svd_kg.singularValues()[1];
-  r.KG_condition = svd_kg.singularValues()[0] / svd_kg.singularValues()[1];
-  r.K0_eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(g.K0).eigenvalues();
-  r.Kp_eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(g.Kp).eigenvalues();
+  const Eigen::VectorXd sv_kg = singular_values(KG);
+  r.KG_sigma_min = sv_kg[1];
+  r.KG_condition = sv_kg[0] / sv_kg[1];
+  r.K0_eigenvalues = symmetric_eigenvalues(g.K0);
+  r.Kp_eigenvalues = symmetric_eigenvalues(g.Kp);
   const double T = r.period_s;
   auto radius = [&](auto const& ev, int delay) {
     double worst = 0;
@@ -272,9 +280,9 @@ GainReport check_gains(const Scenario& sc, const GainCheckOptions& options) {
     p.wd_radps = ol.vd[2];
     p.phi = excitation(g, ol.vd[0], ol.vd[2]);
     p.eta_rate = internal_dynamics_rate(model, g, ol.vd[0], ol.vd[1], ol.vd[2]);
-    const Eigen::JacobiSVD<Eigen::Matrix<double, 2, 3>> svd(control::iol_output_gain(g, ol.vd[0], ol.vd[2]));
-    p.K_sigma_min = svd.singularValues()[1];
-    p.K_condition = svd.singularValues()[0] / svd.singularValues()[1];
+    const Eigen::VectorXd sv = singular_values(control::iol_output_gain(g, ol.vd[0], ol.vd[2]));
+    p.K_sigma_min = sv[1];
+    p.K_condition = sv[0] / sv[1];
     p.closed_loop_max_re = max_real_part(closed_loop_eigenvalues(model, g, ref, options.fd_step));
     p.sampled_radius = spectral_radius(sampled_loop_eigenvalues(model, g, ref, T, r.delay_periods, options.fd_step));
     phi.push_back(p.phi);

@@ -3,11 +3,10 @@
 // it through its start-up into the run, and then plays the input: frames injected into the node, frames
 // into the robot, lock-step steps, time jumps, lost frames. Invariants: every torque target frame the node
 // sends is within the configured 0x6072 limit; once the node has finished or failed it sends no non-zero
-// target; the node is always in a defined phase with a terminated reason; nothing crashes.
+// target; the node is always in a defined phase and a failed run carries a defined fault code; nothing crashes.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -80,8 +79,9 @@ struct NodeSink final : canopen::FrameSink {
 };
 
 bool defined(app::NodePhase p) {
-  return p == app::NodePhase::kStartup || p == app::NodePhase::kRunning || p == app::NodePhase::kFinished ||
-         p == app::NodePhase::kFailed;
+  // Every phase after start() (kIdle is before it).
+  return p == app::NodePhase::kStartup || p == app::NodePhase::kRunning || p == app::NodePhase::kStopping ||
+         p == app::NodePhase::kFinished || p == app::NodePhase::kFailed || p == app::NodePhase::kStopped;
 }
 
 }  // namespace
@@ -123,7 +123,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   };
   auto check = [&] {
     SKID_FUZZ_CHECK(defined(node.phase()));
-    SKID_FUZZ_CHECK(std::memchr(node.reason(), '\0', app::ControlNode::kReasonCapacity) != nullptr);
+    // A failed run says why, with a defined code (the structured fault of app/fault.hpp).
+    const app::FaultCode first = node.supervisor().first_fault().code;
+    SKID_FUZZ_CHECK(static_cast<int>(first) < app::kFaultCodeCount);
+    SKID_FUZZ_CHECK(node.phase() != app::NodePhase::kFailed || first != app::FaultCode::kNone);
     if (!node.active()) sink.terminal = true;
   };
 

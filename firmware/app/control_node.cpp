@@ -617,8 +617,8 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
     actuation_ = control::Actuation<double>{};
     actuation_.bounded = config_.motor.enabled;
   }
+  const Eigen::Vector3d z = model::point_pose(vehicle_, r.measured);  // the pose (z, theta) of section 2.2
   if (governor_.enabled()) {
-    const Eigen::Vector3d z = model::point_pose(vehicle_, r.measured);
     r.s_s = governor_.state().s;
     r.sdot = governor_.state().sdot;
     r.ref = governor_.update(r.t_s, z.head<2>(), actuation_.limits);
@@ -629,7 +629,7 @@ void ControlNode::run_cycle(std::uint64_t now_us) {
   supervisor_.set_cycle(r.k);
   // The tracking error the supervisor judges: against the reference the controller is given (with the
   // governor, p_r(s): the lag t - s is the governor's deliberate slowing, not an error of the loop).
-  r.tracking_error_m = (model::point_pose(vehicle_, r.measured).head<2>() - r.ref.p.head<2>()).norm();
+  r.tracking_error_m = (z.head<2>() - r.ref.p.head<2>()).norm();
 
   if (r.k >= config_.cycles || stop_requested_) {
     r.final = true;

@@ -3,6 +3,9 @@ project(skid_steer_tracking VERSION 0.1.0 LANGUAGES C CXX)
 
 # Options. The bare-metal build (toolchains/arm-none-eabi-cortex-m4.cmake) builds the portable core only.
 option(SKID_BUILD_HOST "Build the host side (simulator, scenario parser, Linux HAL, apps)" ON)
+# The simulator and its tools (sim_host: plant, emulated robot, scenarios, skid-sim, skid-plant) are host tools;
+# the aarch64 preset builds the firmware for the robot's computer without them.
+option(SKID_BUILD_SIM "Build the simulator, the emulated robot and their apps (sim_host; needs SKID_BUILD_HOST)" ON)
 option(SKID_BUILD_TESTS "Build the CppUTest unit tests" ON)
 option(SKID_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
 option(SKID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -58,7 +61,7 @@ endif()
 add_subdirectory(hal)       # interface headers always; Linux implementation when SKID_BUILD_HOST
 add_subdirectory(firmware)  # portable core (+ board entry points)
 
-if(SKID_BUILD_HOST)
+if(SKID_BUILD_HOST AND SKID_BUILD_SIM)
   add_subdirectory(sim_host)
 endif()
 
@@ -66,10 +69,10 @@ if(SKID_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(SKID_BUILD_FUZZ AND SKID_BUILD_HOST)
+if(SKID_BUILD_FUZZ AND SKID_BUILD_HOST AND SKID_BUILD_SIM)
   add_subdirectory(tests/fuzz)
 endif()
 
-if(SKID_BUILD_BENCH AND SKID_BUILD_HOST AND NOT CMAKE_CROSSCOMPILING)
+if(SKID_BUILD_BENCH AND SKID_BUILD_HOST AND SKID_BUILD_SIM AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(bench)
 endif()

@@ -10,18 +10,30 @@ if(NOT SKID_MCU MATCHES "^cortex-m[34]$")
 endif()
 string(REGEX REPLACE "^cortex-(m[34])$" "\\1" SKID_MCU_TAG ${SKID_MCU})  # m4 | m3: prefix of the tests
 
-# --- Host generator of the replay data: nested host build with the build machine's compiler --------------
-set(SKID_HOST_TOOLS_DIR ${CMAKE_CURRENT_BINARY_DIR}/host_tools)
+# --- Host generator of the replay data: a host build with the build machine's compiler --------------------
+# SKID_HOST_TOOLS_BUILD_DIR names a host build tree of this source to build the generator in (the Cortex-M
+# presets name build/host, which tools/run-tests has built just before: the generator is then up to date and
+# costs nothing); where that tree is not configured, a private nested host build under this build tree.
+set(SKID_HOST_TOOLS_BUILD_DIR "" CACHE PATH
+    "Host build tree (configured, Ninja) to build skid-replay-recorder in; empty or unconfigured: a nested one")
+if(SKID_HOST_TOOLS_BUILD_DIR AND EXISTS ${SKID_HOST_TOOLS_BUILD_DIR}/CMakeCache.txt)
+  set(SKID_HOST_TOOLS_DIR ${SKID_HOST_TOOLS_BUILD_DIR})
+  set(_skid_host_tools_configure CONFIGURE_COMMAND "")
+  message(STATUS "Replay data generator: built in the host tree ${SKID_HOST_TOOLS_DIR}")
+else()
+  set(SKID_HOST_TOOLS_DIR ${CMAKE_CURRENT_BINARY_DIR}/host_tools)
+  set(_skid_host_tools_configure
+      CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DSKID_BUILD_TESTS=OFF -DSKID_BUILD_BENCH=OFF CMAKE_GENERATOR Ninja)
+endif()
 set(SKID_REPLAY_RECORDER ${SKID_HOST_TOOLS_DIR}/sim_host/apps/skid-replay-recorder)
 ExternalProject_Add(skid_mps2_host_tools
   SOURCE_DIR ${PROJECT_SOURCE_DIR}
   BINARY_DIR ${SKID_HOST_TOOLS_DIR}
-  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DSKID_BUILD_TESTS=OFF -DSKID_BUILD_BENCH=OFF
-  CMAKE_GENERATOR Ninja
+  ${_skid_host_tools_configure}
   BUILD_COMMAND ${CMAKE_COMMAND} --build ${SKID_HOST_TOOLS_DIR} --target skid-replay-recorder
   BUILD_BYPRODUCTS ${SKID_REPLAY_RECORDER}
   INSTALL_COMMAND ""
-  BUILD_ALWAYS ON)  # the nested build decides itself whether the generator is out of date
+  BUILD_ALWAYS ON)  # the host build decides itself whether the generator is out of date
 
 set(SKID_REPLAY_SAMPLES 340 CACHE STRING "Samples of the paper-poly run replayed by the MPS2 images (divides its 170000 substeps)")
 set(SKID_REPLAY_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/poly_replay_data.hpp)

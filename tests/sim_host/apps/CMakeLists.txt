@@ -1,11 +1,12 @@
 include(${PROJECT_SOURCE_DIR}/cmake/vcan_test.cmake)
 
-# Host-in-the-loop (docs/hil.md). paper-poly is shortened to 5 s to keep CI fast.
+# Host-in-the-loop (docs/hil.md). paper-poly is shortened to 3 s to keep CI fast (the governor engages from the
+# first cycle: the reference asks for more than the drives give).
 # In-process (skid-sim --mode firmware), skid-fw + skid-plant over vcan, and that pair again: all
 # control and plant CSVs byte-identical.
 skid_add_vcan_test(hil_byte_identity IFACE vcan_hil_id TIMEOUT 600
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
-          $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml iol,dfl,backstepping 5
+          $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml iol,dfl,backstepping 3
   LABELS hil)
 # The same with the adaptive plant integrator (plant.integrator: dopri5): skid-plant uses the same RobotPlant.
 file(READ ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml _poly)

@@ -1,5 +1,7 @@
 #include "emu/canopen_slave.hpp"
 
+#include <algorithm>
+
 #include "canopen/301/cob_id.hpp"
 #include "canopen/301/emcy.hpp"
 #include "canopen/robot_bus_layout.hpp"
@@ -57,6 +59,10 @@ void CanopenSlave::Hook::after_write(canopen::OdTable& /*od*/, const OdEntry& en
 void CanopenSlave::reset_dictionary() {
   entries_.clear();
   build_dictionary(entries_);
+  // in (index, sub) order: the dictionary's lookups (every PDO, every SYNC) are then a binary search
+  std::stable_sort(entries_.begin(), entries_.end(), [](const OdEntry& a, const OdEntry& b) {
+    return a.index != b.index ? a.index < b.index : a.sub < b.sub;
+  });
   od_ = canopen::OdTable(entries_.data(), entries_.size());
   od_.set_hook(&hook_);
   for (int i = 0; i < kPdos; ++i) {

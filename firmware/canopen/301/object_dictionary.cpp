@@ -2,19 +2,56 @@
 
 namespace skid::canopen {
 
+namespace {
+
+constexpr std::uint32_t key(std::uint16_t index, std::uint8_t sub) {
+  return (static_cast<std::uint32_t>(index) << 8) | sub;
+}
+
+}  // namespace
+
+OdTable::OdTable(OdEntry* entries, std::size_t count) : entries_(entries), count_(count) {
+  for (std::size_t i = 1; i < count_ && sorted_; ++i)
+    sorted_ = key(entries_[i - 1].index, entries_[i - 1].sub) < key(entries_[i].index, entries_[i].sub);
+  for (std::uint16_t& c : cache_) c = kNoPosition;
+}
+
+std::size_t OdTable::search(std::uint32_t k) const {
+  if (!sorted_) {
+    for (std::size_t i = 0; i < count_; ++i)
+      if (key(entries_[i].index, entries_[i].sub) == k) return i;
+    return count_;
+  }
+  std::size_t lo = 0, hi = count_;  // the first entry not below k is in [lo, hi]
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (key(entries_[mid].index, entries_[mid].sub) < k) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo < count_ && key(entries_[lo].index, entries_[lo].sub) == k ? lo : count_;
+}
+
+std::size_t OdTable::position(std::uint16_t index, std::uint8_t sub) const {
+  const std::uint32_t k = key(index, sub);
+  std::uint16_t& slot = cache_[static_cast<std::uint32_t>(k * 2654435761u) >> (32 - kCacheBits)];  // Fibonacci hash
+  if (slot != kNoPosition && key(entries_[slot].index, entries_[slot].sub) == k) return slot;
+  const std::size_t i = search(k);
+  // only positions that fit the slot are cached; an unsorted table caches the first match, as it scans
+  if (i < count_ && i < kNoPosition) slot = static_cast<std::uint16_t>(i);
+  return i;
+}
+
 OdEntry* OdTable::find(std::uint16_t index, std::uint8_t sub) {
-  for (std::size_t i = 0; i < count_; ++i)
-    if (entries_[i].index == index && entries_[i].sub == sub) return &entries_[i];
-  return nullptr;
+  const std::size_t i = position(index, sub);
+  return i < count_ ? &entries_[i] : nullptr;
 }
 
 const OdEntry* OdTable::find(std::uint16_t index, std::uint8_t sub) const {
-  for (std::size_t i = 0; i < count_; ++i)
-    if (entries_[i].index == index && entries_[i].sub == sub) return &entries_[i];
-  return nullptr;
+  const std::size_t i = position(index, sub);
+  return i < count_ ? &entries_[i] : nullptr;
 }
 
-bool OdTable::has_index(std::uint16_t index) const {
+bool OdTable::has_index(std::uint16_t index) const {  // error paths only
   for (std::size_t i = 0; i < count_; ++i)
     if (entries_[i].index == index) return true;
   return false;

@@ -49,9 +49,13 @@ class OdWriteHook {
   ~OdWriteHook() = default;
 };
 
+/// Lookups are a binary search when the entries are in strictly ascending (index, sub) order (checked once at
+/// construction), else a linear scan (the first match); either finds the same entry. A small direct-mapped cache
+/// of the last positions found answers the repeated lookups of the PDOs and timers (one table per node; the cache
+/// makes concurrent lookups on one table from several threads unsafe).
 class OdTable final : public ObjectDictionary {
  public:
-  OdTable(OdEntry* entries, std::size_t count) : entries_(entries), count_(count) {}
+  OdTable(OdEntry* entries, std::size_t count);
 
   void set_hook(OdWriteHook* hook) { hook_ = hook; }
 
@@ -65,10 +69,21 @@ class OdTable final : public ObjectDictionary {
   std::uint32_t get(std::uint16_t index, std::uint8_t sub) const;  ///< 0 when absent
   bool set(std::uint16_t index, std::uint8_t sub, std::uint32_t value);  ///< false when absent
   bool has_index(std::uint16_t index) const;
+  /// Whether lookups are a binary search (entries in strictly ascending (index, sub) order).
+  bool sorted() const { return sorted_; }
 
  private:
+  std::size_t position(std::uint16_t index, std::uint8_t sub) const;  ///< count_ when absent
+  std::size_t search(std::uint32_t key) const;                        ///< count_ when absent
+
+  static constexpr unsigned kCacheBits = 6;
+  static constexpr std::size_t kCacheSlots = std::size_t{1} << kCacheBits;
+  static constexpr std::uint16_t kNoPosition = 0xFFFF;
+
   OdEntry* entries_;
   std::size_t count_;
+  bool sorted_ = true;
+  mutable std::uint16_t cache_[kCacheSlots];  ///< entry positions by key hash, kNoPosition when empty
   OdWriteHook* hook_ = nullptr;
 };
 

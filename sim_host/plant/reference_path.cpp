@@ -17,6 +17,19 @@ double segment_distance_sq(const Eigen::Vector2d& z, const Eigen::Vector2d& a, c
 
 }  // namespace
 
+void ReferencePath::Box::add(const Box& b) {
+  x0 = std::min(x0, b.x0);
+  y0 = std::min(y0, b.y0);
+  x1 = std::max(x1, b.x1);
+  y1 = std::max(y1, b.y1);
+}
+
+double ReferencePath::Box::distance_sq(const Eigen::Vector2d& z) const {
+  const double dx = std::max({x0 - z.x(), 0.0, z.x() - x1});
+  const double dy = std::max({y0 - z.y(), 0.0, z.y() - y1});
+  return dx * dx + dy * dy;
+}
+
 ReferencePath::ReferencePath(const trajectory::AnyTrajectory<double>& traj, double t0_s, double t1_s, double step_s) {
   const long long n = std::max<long long>(1, std::llround((t1_s - t0_s) / step_s));
   points_.reserve(static_cast<std::size_t>(n + 1));
@@ -35,6 +48,11 @@ ReferencePath::ReferencePath(const trajectory::AnyTrajectory<double>& traj, doub
     }
     boxes_.push_back(b);
   }
+  for (std::size_t g = 0; g < boxes_.size(); g += kGroup) {
+    Box b = boxes_[g];
+    for (std::size_t c = g + 1; c < std::min(boxes_.size(), g + kGroup); ++c) b.add(boxes_[c]);
+    groups_.push_back(b);
+  }
 }
 
 double ReferencePath::distance(const Eigen::Vector2d& z) const {
@@ -46,15 +64,16 @@ double ReferencePath::distance(const Eigen::Vector2d& z) const {
   };
   scan(last_chunk_);  // the previous answer's chunk first: a good bound for the rest
   std::size_t best_chunk = last_chunk_;
-  for (std::size_t c = 0; c < boxes_.size(); ++c) {
-    if (c == last_chunk_) continue;
-    const Box& b = boxes_[c];
-    const double dx = std::max({b.x0 - z.x(), 0.0, z.x() - b.x1});
-    const double dy = std::max({b.y0 - z.y(), 0.0, z.y() - b.y1});
-    if (dx * dx + dy * dy >= best) continue;
-    const double before = best;
-    scan(c);
-    if (best < before) best_chunk = c;
+  // a box (or a group of boxes) no nearer than the best so far cannot hold a nearer segment: the minimum over
+  // the segments scanned is the minimum over all of them
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    if (groups_[g].distance_sq(z) >= best) continue;
+    for (std::size_t c = g * kGroup; c < std::min(boxes_.size(), (g + 1) * kGroup); ++c) {
+      if (c == last_chunk_ || boxes_[c].distance_sq(z) >= best) continue;
+      const double before = best;
+      scan(c);
+      if (best < before) best_chunk = c;
+    }
   }
   last_chunk_ = best_chunk;
   return std::sqrt(best);

@@ -25,11 +25,15 @@ class ReferencePath {
 
  private:
   static constexpr std::size_t kChunk = 32;  ///< segments per bounding box
+  static constexpr std::size_t kGroup = 8;   ///< boxes per bounding box of the second level
   struct Box {
     double x0, y0, x1, y1;
+    void add(const Box& b);
+    double distance_sq(const Eigen::Vector2d& z) const;  ///< 0 inside
   };
   std::vector<Eigen::Vector2d> points_;
-  std::vector<Box> boxes_;  ///< of segments [i kChunk, (i + 1) kChunk]
+  std::vector<Box> boxes_;   ///< of segments [i kChunk, (i + 1) kChunk]
+  std::vector<Box> groups_;  ///< of boxes [i kGroup, (i + 1) kGroup]
   mutable std::size_t last_chunk_ = 0;
 };
 

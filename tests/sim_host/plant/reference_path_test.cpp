@@ -1,0 +1,63 @@
+// ReferencePath::distance (the path-distance metric) against a brute-force scan of every segment of the same
+// polyline, for points along, near and far from the path in a random order and in the path's order (the
+// search starts at the previous answer's chunk and prunes by bounding boxes of two levels; pruning must never
+// skip the nearest segment).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "plant/reference_path.hpp"
+#include "scenario/scenario_parser.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace skid;
+
+namespace {
+
+double brute_force(const std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2d& z) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const Eigen::Vector2d ab = pts[i + 1] - pts[i];
+    const double len2 = ab.squaredNorm();
+    const double f = len2 > 0 ? std::clamp((z - pts[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (pts[i] + f * ab - z).squaredNorm());
+  }
+  return std::sqrt(best);
+}
+
+void check_scenario(const char* name) {
+  const sim::Scenario sc = sim::load_scenario(std::string(SKID_SOURCE_DIR "/scenarios/") + name + ".yaml");
+  trajectory::AnyTrajectory<double> traj;
+  traj.init(sc.robot.trajectory);
+  const double t1 = sc.robot.duration_s, step = 0.005;
+  const sim::ReferencePath path(traj, 0.0, t1, step);
+  const long long n = std::llround(t1 / step);
+  std::vector<Eigen::Vector2d> pts;
+  for (long long i = 0; i <= n; ++i) pts.push_back(traj.sample(t1 * static_cast<double>(i) / static_cast<double>(n)).p.head<2>());
+  CHECK_EQUAL(pts.size(), path.points());
+
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> near(0.0, 0.3), far(0.0, 20.0);
+  std::uniform_real_distribution<double> when(0.0, t1);
+  for (int i = 0; i < 3000; ++i) {
+    // in the path's order with small offsets (a run), then anywhere near it, then far away
+    const double t = i < 1000 ? t1 * i / 1000.0 : when(rng);
+    const Eigen::Vector2d off = i < 2000 ? Eigen::Vector2d(near(rng), near(rng)) : Eigen::Vector2d(far(rng), far(rng));
+    const Eigen::Vector2d z = traj.sample(t).p.head<2>() + off;
+    const double expected = brute_force(pts, z);
+    DOUBLES_EQUAL(expected, path.distance(z), 1e-12 * (1 + expected));
+  }
+}
+
+}  // namespace
+
+TEST_GROUP(ReferencePath){};
+
+TEST(ReferencePath, the_pruned_search_finds_the_nearest_segment_of_a_polynomial_path) { check_scenario("paper-poly"); }
+TEST(ReferencePath, the_pruned_search_finds_the_nearest_segment_of_a_self_crossing_path) {
+  check_scenario("paper-figure-eight");
+}
+TEST(ReferencePath, the_pruned_search_finds_the_nearest_segment_of_a_circle) { check_scenario("paper-circle-w1"); }

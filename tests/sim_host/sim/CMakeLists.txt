@@ -4,7 +4,7 @@ endif()
 
 # Closed-loop runs of whole scenarios: host only (under qemu-user they took 335 s); the aarch64 preset runs the
 # unit tests of the same code.
-skid_add_test(sim_tests SOURCES iol_closed_loop_test.cpp run_test.cpp scalar_selection_test.cpp LIBS skid_apps_common LABELS sim no-qemu-user)
+skid_add_test(sim_tests SOURCES iol_closed_loop_test.cpp plant_integrator_closed_loop_test.cpp run_test.cpp scalar_selection_test.cpp LIBS skid_apps_common LABELS sim no-qemu-user)
 target_compile_definitions(sim_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(sim_tests PRIVATE SKID_TEST_NO_LEAK_DETECTION)
 

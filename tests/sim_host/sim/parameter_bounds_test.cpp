@@ -167,17 +167,28 @@ TEST(ParameterBounds, EveryNumberTheFileGivesIsBoundedOnBothSides) {
   STRCMP_EQUAL("", unbounded.c_str());
 }
 
-TEST(ParameterBounds, EveryAcceptedValueRunsToTheEndOrStopsWithAReason) {
-  std::mt19937_64 rng(20240601);
+namespace {
+
+/// One scenario's sample (its own seed, so that each scenario is a CTest entry of its own and they run side
+/// by side: tests/sim_host/sim/CMakeLists.txt).
+void check_scenario(const char* name, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
   Tally tally;
-  for (const char* name : {"paper-circle-w1", "paper-circle-w2", "paper-circle-w3", "paper-poly", "paper-sine",
-                           "example-yard-loop"})
-    sample_scenario(name, rng, tally);
+  sample_scenario(name, rng, tally);
   std::string all;
   for (const std::string& f : tally.failures) all += f + "\n";
-  std::printf("\nparameter bounds: %d values accepted, %d refused by check(); %d runs: %d completed, %d stopped\n",
-              tally.accepted, tally.refused, tally.runs, tally.completed, tally.stopped);
+  std::printf("\nparameter bounds, %s: %d values accepted, %d refused by check(); %d runs: %d completed, %d stopped\n",
+              name, tally.accepted, tally.refused, tally.runs, tally.completed, tally.stopped);
   STRCMP_EQUAL("", all.c_str());
-  CHECK(tally.accepted > 500);  // the sampling reaches the keys
-  CHECK(tally.refused > 0);     // and the check refuses some: the test can see a refusal
+  CHECK(tally.accepted > 80);  // the sampling reaches the keys
+  CHECK(tally.refused > 0);    // and the check refuses some: the test can see a refusal
 }
+
+}  // namespace
+
+TEST(ParameterBounds, EveryAcceptedValueRuns_paper_circle_w1) { check_scenario("paper-circle-w1", 20240601); }
+TEST(ParameterBounds, EveryAcceptedValueRuns_paper_circle_w2) { check_scenario("paper-circle-w2", 20240602); }
+TEST(ParameterBounds, EveryAcceptedValueRuns_paper_circle_w3) { check_scenario("paper-circle-w3", 20240603); }
+TEST(ParameterBounds, EveryAcceptedValueRuns_paper_poly) { check_scenario("paper-poly", 20240604); }
+TEST(ParameterBounds, EveryAcceptedValueRuns_paper_sine) { check_scenario("paper-sine", 20240605); }
+TEST(ParameterBounds, EveryAcceptedValueRuns_example_yard_loop) { check_scenario("example-yard-loop", 20240606); }

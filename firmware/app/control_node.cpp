@@ -109,6 +109,7 @@ void ControlNode::start(std::uint64_t now_us) {
   running_ = false;
   sync_number_ = 0;
   cycle_done_ = true;
+  period_ended_ = false;
   stop_requested_ = false;
   network_started_ = false;
   heartbeat_on_ = false;
@@ -165,7 +166,11 @@ bool ControlNode::awaiting() const {
     const canopen::StartupPhase p = startup_.phase();
     if (p == canopen::StartupPhase::kWaitBootUp || p == canopen::StartupPhase::kConfigure) return true;
   }
-  return sync_number_ > 0 && !cycle_done_;
+  return sync_number_ > 0 && !cycle_done_ && !period_ended_;
+}
+
+void ControlNode::end_of_period(std::uint8_t sync_counter) {
+  if (active() && sync_number_ > 0 && sync_counter == sync_.last_counter()) period_ended_ = true;
 }
 
 // ---- reports and the stop ---------------------------------------------------------------------------
@@ -365,8 +370,8 @@ void ControlNode::on_braking_feedback(const hal::CanFrame& frame, bool drive_fee
       step_stop(now_us);
       return;
     }
-  } else if (canopen::decode_localization_pose(config_.startup.layout, frame, loc_)) {
-    feedback_ |= feedback_bit::kLocalizationPose;
+  } else if (take_pose(frame, now_us)) {
+    if (!active()) return;
   } else if (canopen::decode_localization_twist(config_.startup.layout, frame, loc_, &theta_bam_)) {
     feedback_ |= feedback_bit::kLocalizationTwist;
   } else {
@@ -380,6 +385,20 @@ void ControlNode::on_braking_feedback(const hal::CanFrame& frame, bool drive_fee
 }
 
 // ---- frames and time --------------------------------------------------------------------------------
+
+bool ControlNode::take_pose(const hal::CanFrame& frame, std::uint64_t now_us) {
+  canopen::LocalizationState pose = loc_;
+  if (!canopen::decode_localization_pose(config_.startup.layout, frame, pose)) return false;
+  if (pose.fix) {
+    loc_ = pose;
+    feedback_ |= feedback_bit::kLocalizationPose;
+  } else {
+    // No valid estimate: the pose is not used and the cycle lacks it (max_missing_cycles in a row: kFeedbackMissing).
+    ++counters_.localization_no_fix;
+    report(FaultCode::kLocalizationNoFix, config_.startup.layout.localization_node, 0, 0, now_us);
+  }
+  return true;
+}
 
 void ControlNode::on_heartbeat_event(const canopen::HeartbeatEvent& ev, std::uint64_t now_us) {
   if (phase_ != NodePhase::kRunning) return;
@@ -479,8 +498,8 @@ void ControlNode::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
       report_refused(now_us);
       return;
     }
-  } else if (canopen::decode_localization_pose(layout, frame, loc_)) {
-    feedback_ |= feedback_bit::kLocalizationPose;
+  } else if (take_pose(frame, now_us)) {
+    if (!active()) return;
   } else if (canopen::decode_localization_twist(layout, frame, loc_, &theta_bam_)) {
     feedback_ |= feedback_bit::kLocalizationTwist;
   } else {
@@ -578,6 +597,7 @@ void ControlNode::send_sync(std::uint64_t now_us) {
   last_sync_us_ = now_us;
   feedback_ = 0;
   cycle_done_ = false;
+  period_ended_ = false;
   if (running_) supervisor_.set_cycle(sync_number_ - k0_sync_);
   if (skipped > 0) {
     counters_.sync_skipped += skipped;

@@ -160,6 +160,7 @@ struct NodeCounters {
   std::uint64_t sync_skipped = 0;      ///< SYNC periods the loop was too late for (SyncProducer::missed())
   std::uint64_t master_heartbeats = 0; ///< heartbeats the master produced
   std::uint64_t braking_cycles = 0;    ///< cycles of a controlled stop's deceleration (braking targets sent)
+  std::uint64_t localization_no_fix = 0;  ///< pose frames with "no fix" (canopen::kPoseNoFix), not used
 };
 
 /// The frames the node consumes, as kernel receive filters: boot-up / heartbeat and EMCY of the five nodes,
@@ -220,6 +221,10 @@ class ControlNode {
   /// True while a response is outstanding (boot-ups, an SDO reply, the current SYNC's feedback): a
   /// lock-step host must deliver frames, not advance time.
   bool awaiting() const;
+  /// Lock-step: the robot side has sent all it will send for the SYNC with this counter (app/lockstep_period.hpp).
+  /// For the current SYNC, the period's feedback stops being awaited: the next SYNC follows and counts the
+  /// cycle as missing, as on the robot when the period ends. For an earlier SYNC (another counter): ignored.
+  void end_of_period(std::uint8_t sync_counter);
 
   const ControlNodeConfig& config() const { return config_; }
   const NodeCounters& counters() const { return counters_; }
@@ -258,6 +263,9 @@ class ControlNode {
   /// One cycle of a controlled stop's deceleration at the current feedback: standstill ends it, otherwise
   /// the braking targets go out with the next SYNC's deadline.
   void brake_step(std::uint64_t now_us);
+  /// A localization pose frame (false: not one). With a fix it is the cycle's pose; without (canopen::kPoseNoFix)
+  /// it is counted, reported (kLocalizationNoFix, a warning) and not used.
+  bool take_pose(const hal::CanFrame& frame, std::uint64_t now_us);
   /// A feedback frame while decelerating (the cycle's feedback is collected as while running).
   void on_braking_feedback(const hal::CanFrame& frame, bool drive_feedback, int wheel,
                            const canopen::DriveFeedback& fb, std::uint64_t now_us);
@@ -316,6 +324,7 @@ class ControlNode {
   std::uint64_t last_targets_us_ = 0;
   std::uint8_t feedback_ = 0;
   bool cycle_done_ = true;          ///< the current SYNC's cycle has run (or no SYNC yet)
+  bool period_ended_ = false;       ///< lock-step: the robot side has answered the current SYNC completely
   canopen::DriveFeedback drive_fb_[canopen::kWheelCount];
   canopen::LocalizationState loc_;
   std::int16_t theta_bam_ = 0;

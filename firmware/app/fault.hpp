@@ -36,6 +36,7 @@ enum class FaultCode : std::uint8_t {
   kNodeRebooted,      ///< node: a boot-up (the node reset itself)
   kNodeStateChanged,  ///< node; detail: the canopen::NmtState its heartbeat reports (not operational)
   kDriveLeftOperationEnabled,  ///< node; detail: the statusword
+  kLocalizationNoFix, ///< node: a pose frame with "no fix" (canopen::kPoseNoFix); the frame is not used
   // ---- the control cycle
   kFeedbackMissing,   ///< detail: the feedback_bit mask missing in the last cycle; aux: cycles in a row
   kSyncStarved,       ///< the loop was late by whole periods (SYNC skipped); aux: cycles in a row without feedback
@@ -77,6 +78,7 @@ inline constexpr Reaction kReactionTable[] = {
     Reaction::kQuickStop,       // kNodeRebooted
     Reaction::kQuickStop,       // kNodeStateChanged
     Reaction::kQuickStop,       // kDriveLeftOperationEnabled
+    Reaction::kWarn,            // kLocalizationNoFix: the pose counts as missing (kFeedbackMissing in a row)
     Reaction::kQuickStop,       // kFeedbackMissing
     Reaction::kQuickStop,       // kSyncStarved
     Reaction::kWarn,            // kSyncLate

@@ -5,7 +5,8 @@
 //   while the node is active:
 //     a stop was requested (stop_source) -> node.request_stop() (once);
 //     tell the node the bus's error state (node.on_bus_state);
-//     deliver every received frame (stamped with the simulated time);
+//     deliver every received frame (stamped with the simulated time); the robot side's period-complete
+//       frame (app/lockstep_period.hpp) goes to node.end_of_period() instead: the period ends as on the robot;
 //     awaiting a response -> bus.wait_receive(watchdog_us of WALL time); nothing -> error "peer silent";
 //     else               -> clock.sleep_until_us(next deadline) (the lock-step clock jumps there), on_time().
 // Simulated time therefore advances only when the node waits for nothing, so the wall-clock speed of
@@ -16,6 +17,7 @@
 
 #include "app/bus_frame_sink.hpp"
 #include "app/control_node.hpp"
+#include "app/lockstep_period.hpp"
 #include "app/stop_source.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/clock.hpp"
@@ -65,8 +67,13 @@ inline LockstepOutcome run_lockstep(ControlNode& node, hal::CanBus& bus, hal::Cl
     bool any = false;
     while (node.active() && bus.receive(f, ts)) {
       ++st.frames_received;
-      node.on_frame(f, clock.now_us());
       any = true;
+      std::uint8_t counter = 0;
+      if (decode_period_complete(f, counter)) {
+        node.end_of_period(counter);
+        continue;
+      }
+      node.on_frame(f, clock.now_us());
     }
     if (!node.active()) break;
     if (node.awaiting()) {

@@ -1,6 +1,7 @@
 #include "canopen/robot_bus_layout.hpp"
 
 #include <initializer_list>
+#include <limits>
 
 #include "canopen/301/cob_id.hpp"
 #include "canopen/301/sync.hpp"
@@ -116,6 +117,11 @@ std::int16_t quantize_i16(double value, double unit, bool* saturated) {
 
 std::int32_t quantize_i32(double value, double unit, bool* saturated) {
   return static_cast<std::int32_t>(quantize(value, unit, -2147483648LL, 2147483647LL, saturated));
+}
+
+std::int32_t quantize_pose(double value_m, bool* saturated) {
+  if (!finite(value_m)) return kPoseNoFix;
+  return static_cast<std::int32_t>(quantize(value_m, scale::kPositionM, -2147483647LL, 2147483647LL, saturated));
 }
 
 std::int16_t torque_to_permille(double torque_nm, double rated_nm, bool* saturated) {
@@ -269,8 +275,9 @@ bool decode_drive_position(const RobotBusLayout& layout, const hal::CanFrame& fr
 }
 
 hal::CanFrame encode_localization_pose(const RobotBusLayout& layout, const LocalizationState& s, bool* saturated) {
-  const std::uint64_t v[2] = {u(quantize_i32(s.x_m, scale::kPositionM, saturated)),
-                              u(quantize_i32(s.y_m, scale::kPositionM, saturated))};
+  const bool fix = s.fix && finite(s.x_m) && finite(s.y_m);
+  const std::uint64_t v[2] = {u(fix ? quantize_pose(s.x_m, saturated) : kPoseNoFix),
+                              u(fix ? quantize_pose(s.y_m, saturated) : kPoseNoFix)};
   return encode(localization_tpdo1_mapping(), layout.localization_tpdo1_cob_id(), v);
 }
 
@@ -286,8 +293,10 @@ bool decode_localization_pose(const RobotBusLayout& layout, const hal::CanFrame&
   std::uint64_t v[kMaxPdoEntries];
   if (!on_id(frame, layout.localization_tpdo1_cob_id()) || !decode_pdo(localization_tpdo1_mapping(), frame, v))
     return false;
-  s.x_m = static_cast<double>(sign_extend(v[0], 32)) * scale::kPositionM;
-  s.y_m = static_cast<double>(sign_extend(v[1], 32)) * scale::kPositionM;
+  const std::int64_t x = sign_extend(v[0], 32), y = sign_extend(v[1], 32);
+  s.fix = x != kPoseNoFix && y != kPoseNoFix;
+  s.x_m = s.fix ? static_cast<double>(x) * scale::kPositionM : std::numeric_limits<double>::quiet_NaN();
+  s.y_m = s.fix ? static_cast<double>(y) * scale::kPositionM : std::numeric_limits<double>::quiet_NaN();
   return true;
 }
 

@@ -151,6 +151,13 @@ std::int64_t quantize(double value, double unit, std::int64_t lo, std::int64_t h
 std::int16_t quantize_i16(double value, double unit, bool* saturated);
 std::int32_t quantize_i32(double value, double unit, bool* saturated);
 
+/// The localization's "no fix": X and Y (0x2000:1, 2, INTEGER32) both 0x80000000. The wire has no NaN; a
+/// localization without a valid estimate (a NaN, a lost fix) reports this value, which no pose takes: a finite
+/// X or Y saturates at +-(2^31 - 1) units (+-214748 m).
+inline constexpr std::int32_t kPoseNoFix = -2147483647 - 1;
+/// A coordinate of the pose on the wire: kPoseNoFix when not finite, else quantize_i32 within +-(2^31 - 1).
+std::int32_t quantize_pose(double value_m, bool* saturated);
+
 std::int16_t torque_to_permille(double torque_nm, double rated_torque_nm, bool* saturated);
 double permille_to_torque(std::int16_t permille, double rated_torque_nm);
 /// 0x6076 (mN m) to N m.
@@ -207,13 +214,14 @@ hal::CanFrame encode_drive_position(const RobotBusLayout& layout, int wheel, dou
 bool decode_drive_position(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, double& position_rad);
 
 struct LocalizationState {
-  double x_m = 0.0, y_m = 0.0;
+  double x_m = 0.0, y_m = 0.0;  ///< decoded without a fix: NaN
+  bool fix = true;              ///< false: the pose frame carried kPoseNoFix (encoded: also when x or y is not finite)
   double theta_rad = 0.0;  ///< decoded: wrapped to [-pi, pi)
   double vx_mps = 0.0, vy_mps = 0.0, omega_radps = 0.0;
 };
 hal::CanFrame encode_localization_pose(const RobotBusLayout& layout, const LocalizationState& s, bool* saturated);
 hal::CanFrame encode_localization_twist(const RobotBusLayout& layout, const LocalizationState& s, bool* saturated);
-/// Sets x_m, y_m only.
+/// Sets x_m, y_m and fix only (no fix: either coordinate kPoseNoFix; x_m, y_m NaN).
 bool decode_localization_pose(const RobotBusLayout& layout, const hal::CanFrame& frame, LocalizationState& s);
 /// Sets theta_rad (wrapped), vx, vy, omega; *theta_bam (may be null) gets the raw angle for the unwrapper.
 bool decode_localization_twist(const RobotBusLayout& layout, const hal::CanFrame& frame, LocalizationState& s,

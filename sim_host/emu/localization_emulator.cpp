@@ -1,5 +1,7 @@
 #include "emu/localization_emulator.hpp"
 
+#include <cmath>
+
 #include "canopen/301/cob_id.hpp"
 #include "canopen/robot_bus_layout.hpp"
 
@@ -23,8 +25,10 @@ void LocalizationEmulator::set_state(const model::StateVector<double>& x) {
   bool sat = false;
   auto u32 = [](std::int32_t v) { return static_cast<std::uint32_t>(v); };
   auto u16 = [](std::int16_t v) { return static_cast<std::uint32_t>(static_cast<std::uint16_t>(v)); };
-  od().set(od::kLocalizationPose, 1, u32(canopen::quantize_i32(x[model::kX], scale::kPositionM, &sat)));
-  od().set(od::kLocalizationPose, 2, u32(canopen::quantize_i32(x[model::kY], scale::kPositionM, &sat)));
+  // Without a valid X and Y (not finite) the node reports "no fix" in both (canopen::kPoseNoFix).
+  const bool fix = std::isfinite(x[model::kX]) && std::isfinite(x[model::kY]);
+  od().set(od::kLocalizationPose, 1, u32(fix ? canopen::quantize_pose(x[model::kX], &sat) : canopen::kPoseNoFix));
+  od().set(od::kLocalizationPose, 2, u32(fix ? canopen::quantize_pose(x[model::kY], &sat) : canopen::kPoseNoFix));
   od().set(od::kLocalizationTwist, 1, u16(canopen::theta_to_bam(x[model::kTheta], &sat)));
   od().set(od::kLocalizationTwist, 2, u16(canopen::quantize_i16(x[model::kVx], scale::kVelocityMps, &sat)));
   od().set(od::kLocalizationTwist, 3, u16(canopen::quantize_i16(x[model::kVy], scale::kVelocityMps, &sat)));

@@ -14,7 +14,8 @@ namespace skid::emu {
 class LocalizationEmulator final : public CanopenSlave {
  public:
   explicit LocalizationEmulator(std::uint8_t node);
-  /// The state reported in the next TPDOs (X, Y, theta, vx, vy, omega).
+  /// The state reported in the next TPDOs (X, Y, theta, vx, vy, omega); X or Y not finite: "no fix"
+  /// (canopen::kPoseNoFix in both).
   void set_state(const model::StateVector<double>& x);
 
  protected:

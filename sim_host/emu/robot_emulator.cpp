@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -200,7 +201,11 @@ void RobotEmulator::on_sync(const canopen::SyncMessage& sync, canopen::FrameSink
   const std::array<double, 4> speed = robot_.wheel_speeds_radps();
   for (int w = 0; w < canopen::kWheelCount; ++w)
     drive_[w]->set_actual(robot_.applied_torques().nm[w], speed[static_cast<std::size_t>(w)], position_rad_[w]);
-  if (!loc_frozen_) {
+  if (loc_no_fix_) {
+    sim::State reported = robot_.state();
+    reported[model::kX] = reported[model::kY] = std::numeric_limits<double>::quiet_NaN();
+    loc_->set_state(reported);
+  } else if (!loc_frozen_) {
     sim::State reported = robot_.state();
     reported[model::kX] += loc_dx_m_;
     reported[model::kY] += loc_dy_m_;

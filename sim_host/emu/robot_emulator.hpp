@@ -106,11 +106,13 @@ class RobotEmulator {
   /// Every frame on the bus (the emulator's own frames are not fed back).
   void on_frame(const hal::CanFrame& frame, canopen::FrameSink& sink);
 
-  /// Fault injection: the localization reports X + dx, Y + dy, or (frozen) repeats what it last reported.
-  void set_localization_fault(double dx_m, double dy_m, bool frozen) {
+  /// Fault injection: the localization reports X + dx, Y + dy, or (frozen) repeats what it last reported, or
+  /// (no_fix, before the freeze) has no valid estimate: its X, Y are NaN and it sends "no fix".
+  void set_localization_fault(double dx_m, double dy_m, bool frozen, bool no_fix = false) {
     loc_dx_m_ = dx_m;
     loc_dy_m_ = dy_m;
     loc_frozen_ = frozen;
+    loc_no_fix_ = no_fix;
   }
 
   bool started() const { return started_; }
@@ -150,9 +152,10 @@ class RobotEmulator {
   std::uint64_t log_every_;
   std::uint64_t syncs_ = 0;
   std::uint64_t k_ = 0;
-  std::uint64_t stop_k_ = 0;
+  std::uint64_t stop_k_ = 0;  ///< periods integrated after the run's end (the stop)
   double loc_dx_m_ = 0, loc_dy_m_ = 0;
-  bool loc_frozen_ = false;  ///< periods integrated after the run's end (the stop)
+  bool loc_frozen_ = false;
+  bool loc_no_fix_ = false;
   bool started_ = false;
   bool diverged_ = false;
   bool stopped_after_run_ = false;

@@ -29,6 +29,10 @@ void CsvRunLogger::on_sample(const RunSample& s) {
   const Eigen::Vector3d pt_measured = model::point_pose(vehicle_, s.measured) - s.ref.p;
   csv::write_control_row(control_, s.t_s, s.ref, s.measured, pt_measured, s.control, s.torque_command,
                          csv::EnvelopeColumns{s.s_s, s.sdot, s.u_achieved, s.limits.bits()});
+  on_plant_only(s);
+}
+
+void CsvRunLogger::on_plant_only(const RunSample& s) {
   write_plant_row(plant_, s.t_s, s.truth, s.p_tilde, s.torque_applied, s.u_applied, s.friction, s.path_distance_m);
 }
 

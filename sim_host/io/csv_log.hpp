@@ -26,6 +26,7 @@ class CsvRunLogger final : public RunObserver {
   CsvRunLogger(const model::VehicleParams<double>& vehicle, csv::File& control, csv::File& plant)
       : vehicle_(vehicle), control_(control), plant_(plant) {}
   void on_sample(const RunSample& s) override;
+  void on_plant_only(const RunSample& s) override;
 
  private:
   model::VehicleParams<double> vehicle_;

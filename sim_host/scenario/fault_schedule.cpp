@@ -20,6 +20,12 @@ config::ConfigError FaultSchedule::check() const {
   for (int i = 0; i < localization_freeze_count; ++i)
     if (!(localization_freeze[i].t0_s <= localization_freeze[i].t1_s))
       return config::rule_violation(params(), "localization_freeze", i);
+  for (int i = 0; i < localization_nan_count; ++i)
+    if (!(localization_nan[i].t0_s <= localization_nan[i].t1_s))
+      return config::rule_violation(params(), "localization_nan", i);
+  for (int i = 0; i < silence_count; ++i)
+    if (!(silence[i].t0_s <= silence[i].t1_s) || !whole(silence[i].node))
+      return config::rule_violation(params(), "silence", i);
   const auto windows = [](const std::array<FrameWindow, kMaxFaultEntries>& w, int n, bool whole_value) {
     for (int i = 0; i < n; ++i)
       if (!(w[i].t0_s <= w[i].t1_s) || !whole(w[i].cob_id) || (whole_value && !whole(w[i].value))) return i;
@@ -29,6 +35,9 @@ config::ConfigError FaultSchedule::check() const {
     return config::rule_violation(params(), "duplicate", i);
   if (const int i = windows(corrupt, corrupt_count, false); i >= 0) return config::rule_violation(params(), "corrupt", i);
   if (const int i = windows(flood, flood_count, true); i >= 0) return config::rule_violation(params(), "flood", i);
+  if (const int i = windows(drop, drop_count, false); i >= 0) return config::rule_violation(params(), "drop", i);
+  if (const int i = windows(delay, delay_count, true); i >= 0) return config::rule_violation(params(), "delay", i);
+  if (const int i = windows(reorder, reorder_count, false); i >= 0) return config::rule_violation(params(), "reorder", i);
   return {};
 }
 

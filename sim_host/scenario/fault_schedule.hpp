@@ -12,7 +12,14 @@
 //   duplicate:           [[t0_s, t1_s, cob_id, probability]] a frame of the robot with that COB-ID goes out twice
 //   corrupt:             [[t0_s, t1_s, cob_id, probability]] ... with its first data byte inverted
 //   flood:               [[t0_s, t1_s, cob_id, frames]]      `frames` extra frames of that COB-ID after each SYNC
-// (frames that the firmware's lock-step loop awaits are never withheld: see docs/faults.md.)
+//   drop:                [[t0_s, t1_s, cob_id, probability]] a frame of the robot with that COB-ID is not sent
+//   delay:               [[t0_s, t1_s, cob_id, cycles]]      ... is sent `cycles` SYNCs later, before that SYNC's
+//                                                            answer (the frames of the SYNC at t, t0 <= t <= t1)
+//   reorder:             [[t0_s, t1_s, cob_id, probability]] ... is sent after the robot's next frame
+//   silence:             [[t0_s, t1_s, node]]                the node sends nothing (it still hears the bus)
+//   localization_nan:    [[t0_s, t1_s]]                      the localization's X, Y are NaN: it sends "no fix"
+// A SYNC whose answer lost a frame to drop, delay or silence, or carried "no fix", is followed by the lock-step
+// period-complete frame (app/lockstep_period.hpp), so that the master's period ends as on the robot.
 #pragma once
 
 #include <array>
@@ -36,9 +43,14 @@ struct JumpAt {  // localization_jump
 struct Window {  // localization_freeze
   double t0_s = 0, t1_s = 0;
 };
-struct FrameWindow {  // duplicate, corrupt, flood
+struct FrameWindow {  // duplicate, corrupt, flood, drop, delay, reorder
   double t0_s = 0, t1_s = 0, cob_id = 0, value = 1;
 };
+struct NodeWindow {  // silence
+  double t0_s = 0, t1_s = 0, node = 1;
+};
+/// The most cycles a frame can be delayed by.
+inline constexpr int kMaxDelayCycles = 16;
 
 struct FaultSchedule {
   std::uint32_t seed = 1;
@@ -56,10 +68,21 @@ struct FaultSchedule {
   int corrupt_count = 0;
   std::array<FrameWindow, kMaxFaultEntries> flood{};
   int flood_count = 0;
+  std::array<FrameWindow, kMaxFaultEntries> drop{};
+  int drop_count = 0;
+  std::array<FrameWindow, kMaxFaultEntries> delay{};
+  int delay_count = 0;
+  std::array<FrameWindow, kMaxFaultEntries> reorder{};
+  int reorder_count = 0;
+  std::array<NodeWindow, kMaxFaultEntries> silence{};
+  int silence_count = 0;
+  std::array<Window, kMaxFaultEntries> localization_nan{};
+  int localization_nan_count = 0;
 
   bool any() const {
     return drive_fault_count + heartbeat_kill_count + localization_jump_count + localization_freeze_count +
-               duplicate_count + corrupt_count + flood_count >
+               duplicate_count + corrupt_count + flood_count + drop_count + delay_count + reorder_count +
+               silence_count + localization_nan_count >
            0;
   }
   static constexpr const config::ParamTable& params();
@@ -97,6 +120,17 @@ inline constexpr config::ParamColumn kFloodColumns[] = {
     {"cob_id", "", config::interval("[1, 2047]")},
     {"frames", "", config::interval("[1, 64]")},
 };
+inline constexpr config::ParamColumn kDelayColumns[] = {
+    {"t0_s", "s", config::interval("[0, 3600]")},
+    {"t1_s", "s", config::interval("[0, 3600]")},
+    {"cob_id", "", config::interval("[1, 2047]")},
+    {"cycles", "", config::interval("[1, 16]")},
+};
+inline constexpr config::ParamColumn kNodeWindowColumns[] = {
+    {"t0_s", "s", config::interval("[0, 3600]")},
+    {"t1_s", "s", config::interval("[0, 3600]")},
+    {"node", "", config::interval("[1, 127]")},
+};
 
 inline constexpr config::Param kFaultScheduleParams[] = {
     config::integer<&FaultSchedule::seed>("seed", "", "[1, 1000000000]", "seeds the per-frame draws"),
@@ -129,6 +163,30 @@ inline constexpr config::Param kFaultScheduleParams[] = {
                     &FrameWindow::cob_id, &FrameWindow::value>(
         "flood", "extra frames (8 bytes of 0xFF) of that COB-ID after each SYNC", kFloodColumns, 0, kMaxFaultEntries)
         .with_rule("t0_s <= t1_s, cob_id and frames whole numbers"),
+    config::records<&FaultSchedule::drop, &FaultSchedule::drop_count, &FrameWindow::t0_s, &FrameWindow::t1_s,
+                    &FrameWindow::cob_id, &FrameWindow::value>(
+        "drop", "a frame of the robot with that COB-ID is not sent, with the probability", kFrameWindowColumns, 0,
+        kMaxFaultEntries)
+        .with_rule("t0_s <= t1_s, cob_id a whole number"),
+    config::records<&FaultSchedule::delay, &FaultSchedule::delay_count, &FrameWindow::t0_s, &FrameWindow::t1_s,
+                    &FrameWindow::cob_id, &FrameWindow::value>(
+        "delay", "a frame of the robot with that COB-ID is sent `cycles` SYNCs later", kDelayColumns, 0,
+        kMaxFaultEntries)
+        .with_rule("t0_s <= t1_s, cob_id and cycles whole numbers"),
+    config::records<&FaultSchedule::reorder, &FaultSchedule::reorder_count, &FrameWindow::t0_s, &FrameWindow::t1_s,
+                    &FrameWindow::cob_id, &FrameWindow::value>(
+        "reorder", "a frame of the robot with that COB-ID is sent after its next frame, with the probability",
+        kFrameWindowColumns, 0, kMaxFaultEntries)
+        .with_rule("t0_s <= t1_s, cob_id a whole number"),
+    config::records<&FaultSchedule::silence, &FaultSchedule::silence_count, &NodeWindow::t0_s, &NodeWindow::t1_s,
+                    &NodeWindow::node>("silence", "the node sends no frame from t0 to t1", kNodeWindowColumns, 0,
+                                       kMaxFaultEntries)
+        .with_rule("t0_s <= t1_s, node a whole number"),
+    config::records<&FaultSchedule::localization_nan, &FaultSchedule::localization_nan_count, &Window::t0_s,
+                    &Window::t1_s>("localization_nan",
+                                   "the localization's X, Y are NaN from t0 to t1: it sends \"no fix\"",
+                                   kWindowColumns, 0, kMaxFaultEntries)
+        .with_rule("t0_s <= t1_s"),
 };
 inline constexpr config::ParamTable kFaultScheduleTable{kFaultScheduleParams};
 constexpr const config::ParamTable& FaultSchedule::params() { return kFaultScheduleTable; }

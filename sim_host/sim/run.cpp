@@ -182,9 +182,13 @@ class FirmwareRunMerge final : public app::CycleObserver, public emu::PlantObser
   FirmwareRunMerge(RunBookkeeping& book, RunObserver* obs, std::uint64_t log_every)
       : book_(book), obs_(obs), log_every_(log_every) {}
   void on_plant_sample(const emu::PlantSample& s) override {
+    flush_plant_only();
     plant_ = s;
     have_plant_ = true;
+    merged_ = false;
   }
+  /// After the run: the last plant sample, if its cycle did not run.
+  void finish() { flush_plant_only(); }
   void on_cycle(const app::CycleRecord& r) override {
     if (!r.final) {
       book_.control(r.control, r.u_achieved);
@@ -194,23 +198,18 @@ class FirmwareRunMerge final : public app::CycleObserver, public emu::PlantObser
     lag_end_s_ = r.t_s - r.s_s;
     max_lag_s_ = std::max(max_lag_s_, lag_end_s_);
     if (obs_ == nullptr || r.k % log_every_ != 0 || !have_plant_ || plant_.k != r.k) return;
-    RunSample s;
+    RunSample s = plant_half();
     s.t_s = r.t_s;
     s.ref = r.ref;
     s.measured = r.measured;
     s.control = r.control;
     s.torque_command = r.torque_command;
-    s.truth = plant_.truth;
-    s.p_tilde = plant_.p_tilde;
-    s.torque_applied = plant_.torque_applied;
-    s.u_applied = plant_.u_applied;
-    s.friction = plant_.friction;
     s.s_s = r.s_s;
     s.sdot = r.sdot;
     s.u_achieved = r.u_achieved;
     s.limits = r.limits;
-    s.path_distance_m = plant_.path_distance_m;
     obs_->on_sample(s);
+    merged_ = true;
   }
 
   std::uint64_t saturated_cycles() const { return saturated_cycles_; }
@@ -219,6 +218,25 @@ class FirmwareRunMerge final : public app::CycleObserver, public emu::PlantObser
   double max_lag_s() const { return max_lag_s_; }
 
  private:
+  /// The plant's half of a sample, from the plant sample held.
+  RunSample plant_half() const {
+    RunSample s;
+    s.t_s = plant_.t_s;
+    s.truth = plant_.truth;
+    s.p_tilde = plant_.p_tilde;
+    s.torque_applied = plant_.torque_applied;
+    s.u_applied = plant_.u_applied;
+    s.friction = plant_.friction;
+    s.path_distance_m = plant_.path_distance_m;
+    return s;
+  }
+  /// The plant sample held, when no control cycle of its instant ran: logged alone (as skid-plant logs it).
+  void flush_plant_only() {
+    if (obs_ == nullptr || !have_plant_ || merged_) return;
+    merged_ = true;
+    obs_->on_plant_only(plant_half());
+  }
+
   std::uint64_t saturated_cycles_ = 0;
   double s_end_s_ = 0, lag_end_s_ = 0, max_lag_s_ = 0;
   RunBookkeeping& book_;
@@ -226,6 +244,7 @@ class FirmwareRunMerge final : public app::CycleObserver, public emu::PlantObser
   std::uint64_t log_every_;
   emu::PlantSample plant_;
   bool have_plant_ = false;
+  bool merged_ = false;  ///< plant_ went out (with its cycle or alone)
 };
 
 RunResult run_firmware(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
@@ -259,6 +278,7 @@ RunResult run_firmware(const Scenario& sc, Ctrl& ctrl, RunObserver* obs) {
   robot.set_observer(&merge);
   const app::LockstepOutcome outcome = app::run_lockstep(node, fw_ep, clock, 0);
   drain_robot();  // the final disable / NMT stop
+  merge.finish();
 
   const emu::EmulatorResult er = robot.result();
   result.t_end_s = er.t_end_s;

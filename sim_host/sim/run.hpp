@@ -46,6 +46,10 @@ class RunObserver {
  public:
   virtual ~RunObserver() = default;
   virtual void on_sample(const RunSample& s) = 0;
+  /// Firmware mode: a logged instant of the plant whose control cycle did not run (its period ended without
+  /// complete feedback, or a stop had begun): only the plant's half of s (t_s, truth, ..., path_distance_m) is
+  /// set. skid-plant logs every plant sample; so does the in-process run, through this.
+  virtual void on_plant_only(const RunSample& /*s*/) {}
 };
 
 struct RunResult {

@@ -38,6 +38,7 @@
 #include "app/control_node.hpp"
 #include "app/controller_set.hpp"
 #include "app/lockstep_loop.hpp"
+#include "app/lockstep_period.hpp"
 #include "app/realtime_loop.hpp"
 #include "app/robot_config.hpp"
 #include "app/stop_source.hpp"
@@ -252,9 +253,10 @@ int run(int argc, char** argv) {
   opt.timestamps = realtime ? hal::SocketCanOptions::Timestamps::kKernel : hal::SocketCanOptions::Timestamps::kClock;
   opt.receive_buffer_bytes = 1 << 20;
   // Kernel receive filters: only the frames the node consumes reach the socket (a flood on any other identifier
-  // costs the firmware nothing).
-  hal::CanFilter filters[app::kReceiveFilterCount];
-  const std::size_t n_filters = app::receive_filters(layout, filters, app::kReceiveFilterCount);
+  // costs the firmware nothing); in lock-step also the robot side's period-complete frame (app/lockstep_period.hpp).
+  hal::CanFilter filters[app::kReceiveFilterCount + 1];
+  std::size_t n_filters = app::receive_filters(layout, filters, app::kReceiveFilterCount);
+  if (!realtime) filters[n_filters++] = hal::CanFilter::standard(app::kPeriodCompleteCobId);
   auto opened = hal::SocketCanBus::open(iface, std::vector<hal::CanFilter>(filters, filters + n_filters), clock, opt);
   if (!opened) {
     std::fprintf(stderr, "skid-fw: %s\n", opened.error.c_str());

@@ -677,3 +677,40 @@ TEST(ControlNode, FeedbackMissingWhileBrakingTurnsTheControlledStopIntoAQuickSto
   complete_stop();
   CHECK(node->phase() == app::NodePhase::kFailed);
 }
+
+TEST(ControlNode, TheEndOfAPeriodForTheCurrentSyncStopsTheWaitAnEarlierOneIsIgnored) {
+  to_running();
+  sync_now();  // SYNC counter 2 (1: t = 0)
+  CHECK(sink.frames.back() == frame(0x080, {0x02}));
+  drives_report(kOpEnabled);  // the localization's frames never come
+  CHECK_TRUE(node->awaiting());
+  node->end_of_period(1);  // a late one, for the SYNC before: ignored
+  CHECK_TRUE(node->awaiting());
+  node->end_of_period(2);
+  CHECK_FALSE(node->awaiting());
+  CHECK_EQUAL(0u, node->counters().missing_feedback);
+  sync_now();  // the period ends: a cycle without complete feedback, and the next SYNC is awaited again
+  CHECK_EQUAL(1u, node->counters().missing_feedback);
+  CHECK_EQUAL(1u, node->supervisor().missing_in_row());
+  CHECK_TRUE(node->awaiting());
+  CHECK_EQUAL(1u, rec.r.size());  // only cycle 0 ran
+}
+
+TEST(ControlNode, APoseWithoutAFixIsAWarningAndNotUsed) {
+  canopen::LocalizationState s;
+  s.x_m = 0.5;
+  to_running(s);
+  sync_now();
+  canopen::LocalizationState lost = s;
+  lost.fix = false;
+  feedback(kOpEnabled, lost);
+  CHECK_TRUE(node->awaiting());  // the cycle lacks its pose
+  CHECK_EQUAL(1u, node->counters().localization_no_fix);
+  CHECK_TRUE(node->supervisor().latched(app::FaultCode::kLocalizationNoFix));
+  CHECK(node->supervisor().first_fault().code == app::FaultCode::kNone);  // a warning
+  CHECK(node->phase() == app::NodePhase::kRunning);
+  node->on_frame(canopen::encode_localization_pose(cfg.startup.layout, s, nullptr), now);  // a valid one completes it
+  CHECK_FALSE(node->awaiting());
+  CHECK_EQUAL(2u, rec.r.size());
+  DOUBLES_EQUAL(0.5, rec.r.back().measured[0], 1e-12);
+}

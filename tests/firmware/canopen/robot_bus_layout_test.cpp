@@ -1,5 +1,7 @@
 // The robot's bus layout: scalings (round to nearest, saturation), frames, theta unwrapping, bus load.
+#include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "canopen/301/sync.hpp"
 #include "canopen/bus_load.hpp"
@@ -170,4 +172,34 @@ TEST(Layout, BusLoadNumbers) {
   DOUBLES_EQUAL(12.0, r.frames_per_cycle, 1e-12);
   DOUBLES_EQUAL(1390.0, r.bits_per_cycle, 1e-12);
   DOUBLES_EQUAL(0.695, r.cyclic_load, 1e-12);
+}
+
+TEST(Layout, APoseWithoutAFixIsSentAsNoFixAndAFinitePoseNeverIs) {
+  RobotBusLayout l;
+  LocalizationState s;
+  s.x_m = std::numeric_limits<double>::quiet_NaN();
+  s.y_m = 2.0;
+  const CanFrame a = encode_localization_pose(l, s, nullptr);
+  const std::uint8_t no_fix[8] = {0x00, 0x00, 0x00, 0x80, 0x00, 0x00, 0x00, 0x80};  // INT32_MIN twice
+  MEMCMP_EQUAL(no_fix, a.data, 8);
+  LocalizationState r;
+  CHECK_TRUE(decode_localization_pose(l, a, r));
+  CHECK_FALSE(r.fix);
+  CHECK_TRUE(std::isnan(r.x_m) && std::isnan(r.y_m));
+  // The most negative finite pose saturates one unit above the marker: -(2^31 - 1) x 0.1 mm.
+  s.x_m = -1e9;
+  s.y_m = -214748.3648;  // exactly INT32_MIN units: still a fix
+  bool sat = false;
+  const CanFrame b = encode_localization_pose(l, s, &sat);
+  CHECK_TRUE(sat);
+  const std::uint8_t lowest[8] = {0x01, 0x00, 0x00, 0x80, 0x01, 0x00, 0x00, 0x80};
+  MEMCMP_EQUAL(lowest, b.data, 8);
+  CHECK_TRUE(decode_localization_pose(l, b, r));
+  CHECK_TRUE(r.fix);
+  DOUBLES_EQUAL(-214748.3647, r.x_m, 1e-6);
+  // One coordinate at the marker is enough to mean no fix (a valid encoder never sends it).
+  CanFrame c = b;
+  c.data[0] = 0x00;
+  CHECK_TRUE(decode_localization_pose(l, c, r));
+  CHECK_FALSE(r.fix);
 }

@@ -22,6 +22,14 @@ skid_add_vcan_test(hil_byte_identity_faults IFACE vcan_hil_ft TIMEOUT 600
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
           $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-faults/paper-poly.yaml iol 3
   LABELS hil)
+# The same with frames withheld or invalid (drop, delay, silence, localization NaN: the lock-step period-complete
+# frame ends those periods) and reordered: every draw and every period end the same in both paths.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-lost-frames/paper-poly.yaml
+     "${_poly}faults: {seed: 3, drop: [[1.0, 1.0, 385, 1]], delay: [[1.5, 1.52, 386, 2]], reorder: [[0, 3, 400, 0.5]], silence: [[2.0, 2.0, 3]], localization_nan: [[2.5, 2.502]]}\n")
+skid_add_vcan_test(hil_byte_identity_lost_frames IFACE vcan_hil_lf TIMEOUT 600
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
+          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-lost-frames/paper-poly.yaml iol 3
+  LABELS hil)
 # Real-time mode over vcan completes and prints its statistics (no timing thresholds).
 skid_add_vcan_test(hil_realtime_completes IFACE vcan_hil_rt TIMEOUT 300
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_realtime.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw> $<TARGET_FILE:skid-plant>

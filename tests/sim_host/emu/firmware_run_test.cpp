@@ -66,3 +66,35 @@ TEST(FirmwareRun, CommandOfCycleKActsOneIntervalLaterWithDelay1) {
   for (std::size_t k = 0; k + 2 < s.size() - 1; ++k)
     for (int w = 0; w < 4; ++w) DOUBLES_EQUAL(s[k].torque_command.nm[w], s[k + 2].torque_applied.nm[w], 1e-9);
 }
+
+// A logged instant whose control cycle did not run (its feedback frame dropped) still has its plant row, as
+// skid-plant writes every plant sample: on_plant_only, with the plant's truth of that instant, in time order.
+TEST(FirmwareRun, APlantSampleWhoseCycleDidNotRunIsLoggedAlone) {
+  struct Halves final : sim::RunObserver {
+    std::vector<double> full, plant_only, all;
+    void on_sample(const sim::RunSample& x) override {
+      full.push_back(x.t_s);
+      all.push_back(x.t_s);
+    }
+    void on_plant_only(const sim::RunSample& x) override {
+      plant_only.push_back(x.t_s);
+      all.push_back(x.t_s);
+      CHECK(std::isfinite(x.truth[model::kX]) && x.truth[model::kX] != 0.0);
+    }
+  } h;
+  sim::Scenario sc = sim::load_scenario(SKID_SOURCE_DIR "/scenarios/paper-poly.yaml");
+  sc.robot.duration_s = 0.5;
+  sc.metrics.rms_window_s[1] = 0.5;
+  sc.robot.output.log_period_s = 0.01;  // every 5th cycle
+  sc.faults.drop[0] = {0.1995, 0.2005, 0x181, 1.0};  // drive 1's feedback of cycle 100
+  sc.faults.drop[1] = {0.2015, 0.2025, 0x181, 1.0};  // and of cycle 101 (not logged)
+  sc.faults.drop_count = 2;
+  auto ctrl = sim::make_controller(sc, control::ControllerKind::kIol);
+  const sim::RunResult r = sim::run_scenario(sc, sim::Mode::kFirmware, *ctrl, &h);
+  CHECK_TRUE(r.completed);
+  CHECK_EQUAL(50u, h.full.size());  // t = 0, 0.01, ..., 0.5 but 0.2
+  CHECK_EQUAL(1u, h.plant_only.size());
+  DOUBLES_EQUAL(0.2, h.plant_only[0], 1e-12);
+  CHECK_EQUAL(51u, h.all.size());
+  for (std::size_t i = 1; i < h.all.size(); ++i) CHECK(h.all[i] > h.all[i - 1]);
+}

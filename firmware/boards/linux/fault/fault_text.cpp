@@ -31,6 +31,7 @@ const char* to_string(FaultCode code) {
     case FaultCode::kNodeRebooted: return "unexpected boot-up";
     case FaultCode::kNodeStateChanged: return "node left NMT operational";
     case FaultCode::kDriveLeftOperationEnabled: return "drive left operation enabled";
+    case FaultCode::kLocalizationNoFix: return "localization without a fix";
     case FaultCode::kFeedbackMissing: return "feedback missing";
     case FaultCode::kSyncStarved: return "SYNC starved (the loop was late by whole periods)";
     case FaultCode::kSyncLate: return "SYNC late";

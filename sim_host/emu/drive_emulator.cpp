@@ -24,6 +24,7 @@ const char* to_string(TorqueOffReason r) {
 
 DriveEmulator::DriveEmulator(std::uint8_t node, double rated_torque_nm, const DriveEmulatorOptions& options)
     : CanopenSlave(node), rated_nm_(rated_torque_nm), options_(options) {
+  events_.reserve(16);  // a run records one or two; the emulated robot's cycles then allocate nothing
   reset_dictionary();
   on_reset();
 }

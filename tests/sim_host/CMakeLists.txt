@@ -1,4 +1,4 @@
-foreach(_dir plant sim scenario check io bus emu sweep tune apps)
+foreach(_dir plant sim scenario check io bus emu soak sweep tune apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_dir}/CMakeLists.txt)
     add_subdirectory(${_dir})
   endif()

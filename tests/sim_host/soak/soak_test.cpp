@@ -13,6 +13,7 @@
 // the default suite) with ctest -L soak-long or tools/run-soak.
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <random>

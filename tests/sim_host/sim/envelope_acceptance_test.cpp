@@ -5,7 +5,8 @@
 //     controller with the motor limits off;
 //   - the paper's references, which the motors cannot follow in time: bounded, no spin (|omega| <= 4 rad/s), never
 //     above the motors' top speed; the path followed where it can be (paper-poly after 3 s: path RMS <= 0.3 m; the
-//     tangent circle at W = 1 after 5 s: <= 0.5 m).
+//     tangent circle at W = 1 after 5 s: <= 0.5 m);
+//   - the stretch that cannot be followed in time (atrv2-poly-bump): RMS <= 0.5 m and the lag recovered.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -110,9 +111,18 @@ TEST(EnvelopeAcceptance, PapersOtherReferencesStayBounded) {
   for (control::ControllerKind kind : kAll) (void)check_bounded(builtin("paper-sine"), kind);
 }
 
-TEST(EnvelopeAcceptance, BumpStaysBounded) {
-  // The slowed polynomial over the paper's bump: bounded, no spin, within the top speed. (The RMS <= 0.5 m and the
-  // recovered lag are not met yet: docs/envelope.md gives the figures.)
+TEST(EnvelopeAcceptance, BumpIsCrossedWithinHalfAMetreAndTheLagRecovered) {
+  // The slowed polynomial over the paper's bump, with the scenario's own gains and allocation: bounded, no spin,
+  // within the top speed; the position RMS against the reference in time <= 0.5 m, and the reference time back
+  // at t by the end (the governor's lag t - s within one control period).
   const sim::Scenario sc = builtin("atrv2-poly-bump");
-  for (control::ControllerKind kind : kAll) (void)check_bounded(sc, kind);
+  const double period_s = 1.0 / sc.robot.timing.rate_hz;
+  for (control::ControllerKind kind : kAll) {
+    const sim::RunResult r = check_bounded(sc, kind);
+    if (!(position_rms(r) <= 0.5 && r.lag_end_s <= period_s))
+      std::printf("atrv2-poly-bump %s: RMS %.4f m, lag at the end %.3f s\n", control::to_string(kind), position_rms(r),
+                  r.lag_end_s);
+    CHECK_TEXT(position_rms(r) <= 0.5, control::to_string(kind));
+    CHECK_TEXT(r.lag_end_s <= period_s, control::to_string(kind));
+  }
 }

@@ -62,7 +62,7 @@ constexpr const char* kUsage =
     "                             [--out DIR] [--plot] [--gains FILE]\n"
     "  skid-sim check SCENARIO_FILE [--gains FILE]\n"
     "  skid-sim tune SCENARIO_FILE... --controller iol|dfl|backstepping [--mode paper|firmware] [--evals N]\n"
-    "                [--seed S] [--box KEY=LO:HI]... [--joint mean|max] [--threads T] [--global-share F]\n"
+    "                [--seed S] [--box KEY=LO:HI]... [--joint mean|max|ratio] [--threads T] [--global-share F]\n"
     "                [--no-gain-checks] [--w-saturation W] [--w-effort W] [--w-margin W] [--out FILE] [--quiet]\n"
     "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
     "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n"

@@ -74,8 +74,9 @@ int tune_command(int argc, char** argv) {
     return usage("--controller must be one of iol, dfl, backstepping (got '" + controller + "')");
   if (mode != "paper" && mode != "firmware") return usage("--mode must be paper or firmware (got '" + mode + "')");
   spec.mode = mode == "paper" ? Mode::kPaper : Mode::kFirmware;
-  if (joint != "mean" && joint != "max") return usage("--joint must be mean or max (got '" + joint + "')");
-  spec.joint_max = joint == "max";
+  if (joint != "mean" && joint != "max" && joint != "ratio")
+    return usage("--joint must be mean, max or ratio (got '" + joint + "')");
+  spec.joint = joint == "max" ? JointCost::kMax : joint == "ratio" ? JointCost::kWorstRatio : JointCost::kMean;
   for (const std::string& f : files) {
     try {
       spec.scenarios.push_back(load_scenario(f));
@@ -103,7 +104,10 @@ int tune_command(int argc, char** argv) {
 
   std::string report;
   report += "command: " + command + "\n";
-  report += "cost: " + std::string(spec.joint_max ? "largest" : "mean") + " over the scenarios; hand-set " +
+  const char* how = spec.joint == JointCost::kMax          ? "largest"
+                    : spec.joint == JointCost::kWorstRatio ? "largest ratio to each scenario's own gains"
+                                                           : "mean";
+  report += "cost: " + std::string(how) + " over the scenarios; hand-set " +
             fmt(r.hand_cost) + ", tuned " + fmt(r.best_cost) + " (" + std::to_string(r.evaluations) +
             " evaluations, " + std::to_string(r.global_evaluations) + " in the global stage)\n";
   for (std::size_t i = 0; i < r.best_terms.size(); ++i) {
@@ -113,7 +117,12 @@ int tune_command(int argc, char** argv) {
               ", tuned " + (b.completed ? fmt(b.rms_position_m) + " m" : "stopped (" + b.failure + ")");
     if (h.completed && b.completed && h.rms_position_m > 0)
       report += " (" + fmt(b.rms_position_m / h.rms_position_m) + " x)";
-    report += "; cost " + fmt(h.cost) + " -> " + fmt(b.cost) + "\n";
+    report += "; cost " + fmt(h.cost) + " -> " + fmt(b.cost);
+    if (i < r.own_terms.size()) {
+      const ScenarioCost& o = r.own_terms[i];
+      report += "; own gains RMS " + (o.completed ? fmt(o.rms_position_m) + " m" : "stopped") + ", cost " + fmt(o.cost);
+    }
+    report += "\n";
   }
   for (std::size_t i = 0; i < spec.keys.size(); ++i)
     report += spec.keys[i].key + ": " + fmt(r.hand[i]) + " -> " + fmt(r.best[i]) + " in [" + fmt(spec.keys[i].lo) +

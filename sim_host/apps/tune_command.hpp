@@ -1,5 +1,5 @@
 // `skid-sim tune SCENARIO_FILE... --controller C [--mode paper|firmware] [--evals N] [--seed S] [--box KEY=LO:HI]...
-// [--joint mean|max] [--threads T] [--global-share F] [--no-gain-checks] [--w-saturation W] [--w-effort W]
+// [--joint mean|max|ratio] [--threads T] [--global-share F] [--no-gain-checks] [--w-saturation W] [--w-effort W]
 // [--w-margin W] [--out FILE] [--quiet]`: the gains of one
 // controller searched over the scenarios (sim_host/tune/tune.hpp, docs/tuning.md), written as a gains file that
 // `skid-sim run SCENARIO --gains FILE` reads.

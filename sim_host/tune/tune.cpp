@@ -169,28 +169,36 @@ ScenarioCost scenario_cost(const Scenario& sc, control::ControllerKind kind, Mod
   return c;
 }
 
-double joint_cost(const std::vector<ScenarioCost>& terms, bool joint_max) {
-  double sum = 0, worst = 0;
-  for (const ScenarioCost& t : terms) {
-    sum += t.cost;
-    worst = std::max(worst, t.cost);
+double joint_cost(const std::vector<ScenarioCost>& terms, JointCost joint, const std::vector<ScenarioCost>& own) {
+  if (joint == JointCost::kWorstRatio && own.size() != terms.size())
+    throw std::invalid_argument("joint_cost: the ratio needs each scenario's own cost");
+  double sum = 0, worst = 0, worst_ratio = 0;
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    sum += terms[i].cost;
+    worst = std::max(worst, terms[i].cost);
+    if (joint == JointCost::kWorstRatio) worst_ratio = std::max(worst_ratio, terms[i].cost / std::max(own[i].cost, 1e-12));
   }
-  return joint_max ? worst : sum / static_cast<double>(std::max<std::size_t>(1, terms.size()));
+  switch (joint) {
+    case JointCost::kMax: return worst;
+    case JointCost::kWorstRatio: return worst_ratio;
+    case JointCost::kMean: break;
+  }
+  return sum / static_cast<double>(std::max<std::size_t>(1, terms.size()));
 }
 
 namespace {
 
 class Objective {
  public:
-  explicit Objective(const TuneSpec& spec)
-      : spec_(spec), progress_(static_cast<std::size_t>(spec.evals), spec.progress, "skid-sim tune", "evaluations") {}
+  Objective(const TuneSpec& spec, const std::vector<ScenarioCost>& own)
+      : spec_(spec), own_(own), progress_(static_cast<std::size_t>(spec.evals), spec.progress, "skid-sim tune", "evaluations") {}
 
   /// The joint cost at the unit point u; records the best.
   double operator()(const std::vector<double>& u) {
     std::vector<double> v(u.size());
     for (std::size_t i = 0; i < u.size(); ++i) v[i] = to_value(spec_.keys[i], u[i]);
     std::vector<ScenarioCost> terms = evaluate(v);
-    const double J = joint_cost(terms, spec_.joint_max);
+    const double J = joint_cost(terms, spec_.joint, own_);
     ++count_;
     if (count_ == 1 || J < best_cost_) {
       best_cost_ = J;
@@ -203,13 +211,14 @@ class Objective {
     return J;
   }
 
-  std::vector<ScenarioCost> evaluate(const std::vector<double>& v) const {
+  /// Each scenario's cost with the keys set to v; with apply = false, with its own gains.
+  std::vector<ScenarioCost> evaluate(const std::vector<double>& v, bool apply = true) const {
     const std::size_t n = spec_.scenarios.size();
     std::vector<ScenarioCost> terms(n);
     std::vector<std::string> errors(n);
     auto job = [&](std::size_t i) {
       Scenario sc = spec_.scenarios[i];
-      const std::string refused = apply_values(sc, spec_.keys, v);
+      const std::string refused = apply ? apply_values(sc, spec_.keys, v) : std::string();
       if (!refused.empty()) {
         terms[i].scenario = sc.robot.name;
         terms[i].failure = "gains refused: " + refused;
@@ -253,6 +262,7 @@ class Objective {
 
  private:
   const TuneSpec& spec_;
+  const std::vector<ScenarioCost>& own_;
   ProgressBar progress_;
   int count_ = 0;
   double best_cost_ = 0;
@@ -293,10 +303,12 @@ TuneResult tune(const TuneSpec& spec) {
   for (const TuneKey& k : spec.keys) res.hand.push_back(value_of(spec.scenarios.front(), k.key));
   std::vector<double> u(n);
   for (std::size_t i = 0; i < n; ++i) u[i] = to_unit(spec.keys[i], res.hand[i]);
-  Objective obj(spec);
-  // The hand-set gains (clipped into the boxes) first: the reference cost, and a member of the population.
+  Objective obj(spec, res.own_terms);
+  // Each scenario with its own gains (the ratio's references), then the hand-set gains (the first scenario's,
+  // clipped into the boxes): the reference cost, and a member of the population.
+  if (spec.joint == JointCost::kWorstRatio) res.own_terms = obj.evaluate({}, false);
   res.hand_terms = obj.evaluate(res.hand);
-  res.hand_cost = joint_cost(res.hand_terms, spec.joint_max);
+  res.hand_cost = joint_cost(res.hand_terms, spec.joint, res.own_terms);
   obj(u);
   nlopt::srand(spec.seed);
   const int global = std::max(0, static_cast<int>(std::lround(spec.global_share * spec.evals)) - 1);

@@ -13,8 +13,10 @@
 //       + w_margin * (share of the reference where the gain checks find growth: the sampled loop in firmware mode,
 //         the continuous loop in paper mode; IOL only)
 // A run that diverges or stops costs failure_m * (2 - t_end / T_run) (large, finite, and smaller the longer it
-// lasted); gains that the table's ranges or rules refuse cost 3 failure_m. Over several scenarios
-// the cost is their mean (robust tuning on average) or, with joint_max, their largest (the worst case).
+// lasted); gains that the table's ranges or rules refuse cost 3 failure_m. Over several scenarios (JointCost)
+// the cost is their mean (robust tuning on average), their largest (the worst case), or the largest ratio of a
+// scenario's cost to its cost with its own gains as the file gives them (no scenario made worse: a ratio <= 1
+// everywhere is what "not worse than the hand-set gains" means scenario by scenario).
 // Every evaluation is deterministic; the global stage's random draws are NLopt's, seeded with the seed: the same
 // command gives the same gains.
 #pragma once
@@ -52,6 +54,8 @@ struct ScenarioCost {
   double cost = 0;
 };
 
+enum class JointCost { kMean, kMax, kWorstRatio };
+
 struct TuneSpec {
   std::vector<Scenario> scenarios;
   control::ControllerKind controller = control::ControllerKind::kIol;
@@ -62,7 +66,7 @@ struct TuneSpec {
   double global_share = 0.6;     ///< the global stage's share of it
   std::uint64_t seed = 1;
   unsigned threads = 2;          ///< scenarios evaluated in parallel
-  bool joint_max = false;        ///< the largest cost over the scenarios instead of their mean
+  JointCost joint = JointCost::kMean;  ///< how the scenarios' costs combine
   bool gain_checks = true;       ///< the margin term (IOL)
   bool progress = true;          ///< the progress bar on stderr
 };
@@ -71,6 +75,7 @@ struct TuneResult {
   std::vector<double> hand, best;  ///< the keys' values: the hand-set (of the first scenario) and the tuned
   double hand_cost = 0, best_cost = 0;
   std::vector<ScenarioCost> hand_terms, best_terms;  ///< per scenario
+  std::vector<ScenarioCost> own_terms;  ///< per scenario, with its own gains (the references of kWorstRatio)
   int evaluations = 0;
   int global_evaluations = 0;
   control::ControllersConfig<double> tuned;  ///< the first scenario's controllers with the tuned values
@@ -92,8 +97,10 @@ std::string apply_values(Scenario& sc, const std::vector<TuneKey>& keys, const s
 ScenarioCost scenario_cost(const Scenario& sc, control::ControllerKind kind, Mode mode, const CostWeights& w,
                            bool gain_checks);
 
-/// The joint cost of per-scenario costs (mean, or largest with joint_max).
-double joint_cost(const std::vector<ScenarioCost>& terms, bool joint_max);
+/// The joint cost of per-scenario costs: their mean, their largest, or (kWorstRatio) the largest terms[i].cost /
+/// own[i].cost, own being each scenario's cost with its own gains (same order and size as terms).
+double joint_cost(const std::vector<ScenarioCost>& terms, JointCost joint,
+                  const std::vector<ScenarioCost>& own = {});
 
 /// Runs the two stages. Throws std::invalid_argument on a spec that cannot run (no scenario, no key).
 TuneResult tune(const TuneSpec& spec);

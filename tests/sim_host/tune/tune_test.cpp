@@ -2,6 +2,7 @@
 // gains file it writes, read back over the scenario, gives the reported cost exactly; the same seed gives the same
 // gains; the boxes follow the parameter tables; a gains file changes only the keys it gives.
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -69,13 +70,18 @@ TEST(Tune, TheSameSeedGivesTheSameGains) {
   DOUBLES_EQUAL(a.best_cost, b.best_cost, 0);
 }
 
-TEST(Tune, JointCostIsTheMeanOrTheLargest) {
-  std::vector<sim::ScenarioCost> t(3);
+TEST(Tune, JointCostIsTheMeanTheLargestOrTheWorstRatio) {
+  std::vector<sim::ScenarioCost> t(3), own(3);
   t[0].cost = 1;
   t[1].cost = 4;
   t[2].cost = 2.5;
-  DOUBLES_EQUAL(2.5, sim::joint_cost(t, false), 1e-15);
-  DOUBLES_EQUAL(4, sim::joint_cost(t, true), 0);
+  own[0].cost = 0.5;  // ratios 2, 1.6, 0.5: the first scenario is made worse the most
+  own[1].cost = 2.5;
+  own[2].cost = 5;
+  DOUBLES_EQUAL(2.5, sim::joint_cost(t, sim::JointCost::kMean), 1e-15);
+  DOUBLES_EQUAL(4, sim::joint_cost(t, sim::JointCost::kMax), 0);
+  DOUBLES_EQUAL(2, sim::joint_cost(t, sim::JointCost::kWorstRatio, own), 1e-15);
+  CHECK_THROWS(std::invalid_argument, sim::joint_cost(t, sim::JointCost::kWorstRatio));
 }
 
 TEST(Tune, BoxesComeFromTheTables) {

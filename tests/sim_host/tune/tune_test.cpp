@@ -1,7 +1,12 @@
 // skid-sim tune: on a short firmware-mode scenario a small budget lowers the cost below the hand-set gains'; the
 // gains file it writes, read back over the scenario, gives the reported cost exactly; the same seed gives the same
-// gains; the boxes follow the parameter tables; a gains file changes only the keys it gives.
+// gains; the boxes follow the parameter tables; a gains file changes only the keys it gives; the repository's tuned
+// gains files (scenarios/tuned) still give the RMS their headers report.
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -131,4 +136,47 @@ TEST(Tune, GainsFileChangesOnlyTheKeysItGives) {
   DOUBLES_EQUAL(20, sc.robot.controllers.iol.K0(0, 0), 0);
   CHECK_THROWS(sim::ScenarioError, sim::apply_gains_text(sc, "controllers:\n  iol: {Kq: 1}\n", "bad.yaml"));
   CHECK_THROWS(sim::ScenarioError, sim::apply_gains_text(sc, "trajectory: {type: sine}\n", "bad.yaml"));
+}
+
+TEST(Tune, TheRepositorysTunedGainsFilesGiveTheRmsTheirHeadersReport) {
+  // Each file's header: "# command: skid-sim tune SCENARIO... --controller C ...", then "# NAME: RMS |p~_xy|
+  // hand-set H m, tuned T m ..." per scenario. The first scenario with the file's gains must give T again; a change
+  // of the firmware's behaviour that moves it means the file is stale (re-run the command in its header).
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(SKID_SOURCE_DIR "/scenarios/tuned")) {
+    if (e.path().extension() != ".yaml") continue;
+    std::ifstream in(e.path());
+    std::string command, line;
+    std::getline(in, command);
+    std::istringstream words(command);
+    std::string w, scenario_path, controller;
+    bool after_tune = false;
+    while (words >> w) {
+      if (w == "--controller") words >> controller;
+      else if (after_tune && scenario_path.empty() && w.rfind("--", 0) != 0) scenario_path = w;
+      if (w == "tune") after_tune = true;
+    }
+    const std::string what = e.path().filename().string();
+    CHECK_TEXT(!scenario_path.empty() && !controller.empty(), what.c_str());
+    sim::Scenario sc = sim::load_scenario(std::string(SKID_SOURCE_DIR) + "/" + scenario_path);
+    sim::apply_gains_file(sc, e.path().string());
+    double reported = -1;
+    const std::string prefix = "# " + std::string(sc.robot.name) + ": RMS |p~_xy| hand-set ";
+    while (std::getline(in, line))
+      if (line.rfind(prefix, 0) == 0) {
+        const std::size_t at = line.find(", tuned ");
+        if (at != std::string::npos) reported = std::stod(line.substr(at + 8));
+        break;
+      }
+    CHECK_TEXT(reported > 0, what.c_str());
+    control::ControllerKind kind{};
+    CHECK_TEXT(control::parse_controller_kind(controller.c_str(), kind), what.c_str());
+    const sim::ScenarioCost c = sim::scenario_cost(sc, kind, sim::Mode::kFirmware, sim::CostWeights{}, false);
+    CHECK_TEXT(c.completed, what.c_str());
+    if (!(std::fabs(c.rms_position_m - reported) <= 0.02 * reported + 1e-4))
+      std::printf("%s: RMS %.6g m, header %.6g m\n", what.c_str(), c.rms_position_m, reported);
+    CHECK_TEXT(std::fabs(c.rms_position_m - reported) <= 0.02 * reported + 1e-4, what.c_str());
+    ++files;
+  }
+  CHECK(files >= 15);
 }

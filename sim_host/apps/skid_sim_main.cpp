@@ -184,9 +184,11 @@ int cmd_run(int argc, char** argv) {
   if (mode == "firmware") {
     // The reference against the envelope first: a warning, not a refusal (docs/envelope.md).
     const skid::sim::FeasibilityReport check = skid::sim::check_reference(sc);
-    if (!check.feasible())
+    if (!check.feasible()) {
       std::printf("warning: %s: %s (skid-sim check %s for the table)\n", sc.robot.name, check.verdict().c_str(),
                   file.c_str());
+      if (const std::string a = check.advice(); !a.empty()) std::printf("%s", a.c_str());
+    }
   }
   int rc = 0;
   std::vector<std::string> stems;

@@ -138,6 +138,7 @@ ReferencePoint evaluate_reference(const Scenario& sc, const trajectory::AnyTraje
 FeasibilityReport check_reference(const Scenario& sc, const CheckOptions& options) {
   FeasibilityReport r;
   r.scenario = sc.robot.name;
+  r.yaw_priority = sc.robot.allocation.priority == control::AllocationPriority::kYaw;
   r.step_s = options.step_s;
   r.duration_s = sc.robot.duration_s;
   const long long n = std::llround(sc.robot.duration_s / options.step_s);
@@ -222,6 +223,21 @@ std::string FeasibilityReport::verdict() const {
   return buf + describe(stretches.front(), *this);
 }
 
+std::string FeasibilityReport::advice() const {
+  if (!yaw_priority) return "";
+  for (const EnvelopeStretch& st : stretches)
+    if (st.reason == EnvelopeReason::kSkidMoment) {
+      char buf[320];
+      std::snprintf(buf, sizeof buf,
+                    "advice: from t = %.2f s the drives' whole yaw moment cannot skid-turn the robot at the reference's "
+                    "rate; with the yaw moment first (allocation.priority: yaw) F1 gets nothing there and the robot "
+                    "stops. allocation.priority: thrust keeps the speed and turns less (docs/envelope.md).\n",
+                    st.t0_s);
+      return buf;
+    }
+  return "";
+}
+
 std::string FeasibilityReport::text(bool with_verdict) const {
   std::string s;
   char buf[256];
@@ -253,6 +269,7 @@ std::string FeasibilityReport::text(bool with_verdict) const {
       s += buf;
     }
     s += "\n";
+    if (const std::string a = advice(); !a.empty()) s += a + "\n";
   }
   if (with_verdict) s += verdict() + "\n";
   return s;

@@ -79,7 +79,11 @@ struct FeasibilityReport {
   double duration_s = 0;
   std::vector<ReferencePoint> points;
   std::vector<EnvelopeStretch> stretches;  ///< in order of their start (then of the reason)
+  bool yaw_priority = true;  ///< the scenario's allocation keeps the yaw moment first (allocation.priority: yaw)
   bool feasible() const { return stretches.empty(); }
+  /// Advice for the stretches, or "": where the skid-turn moment alone is beyond the drives and the allocation
+  /// keeps the yaw moment first, the robot stops there (docs/envelope.md, section 7).
+  std::string advice() const;
   /// The last line: "verdict: feasible" or "verdict: infeasible from t = ... s: <reason>".
   std::string verdict() const;
   /// The table of stretches, the peaks and (with_verdict) the verdict, as `skid-sim check` prints it.

@@ -95,10 +95,17 @@ TEST(ReferenceCheck, SkidTurnOnHighFriction) {
   CHECK_FALSE(high.feasible());
   STRCMP_EQUAL("verdict: infeasible from t = 0.00 s: skid-turn moment 906 N m above the 630 N m the drives give (mu = 1.80)",
                high.verdict().c_str());
+  // With the yaw moment first (the default) the check advises the thrust-first allocation; with it, it does not.
+  STRCMP_CONTAINS("allocation.priority: thrust keeps the speed", high.advice().c_str());
+  STRCMP_CONTAINS(high.advice().c_str(), high.text().c_str());
+  sim::Scenario thrust_first = scenario(circle, "{type: constant, mu: 1.8, fr: 0.1}");
+  thrust_first.robot.allocation.priority = control::AllocationPriority::kThrust;
+  STRCMP_EQUAL("", sim::check_reference(thrust_first).advice().c_str());
   // The same turn on mu = 0.9 needs 453 N m: feasible.
   const sim::FeasibilityReport low = sim::check_reference(scenario(circle));
   DOUBLES_EQUAL(moment(0.9), low.points.at(100).skid_moment_nm, 1e-6);
   CHECK_TRUE(low.feasible());
+  STRCMP_EQUAL("", low.advice().c_str());
 }
 
 TEST(ReferenceCheck, ThePapersCircleAsWrittenAsksForSidewaysMotion) {

@@ -62,7 +62,7 @@ constexpr const char* kUsage =
     "                             [--out DIR] [--plot] [--gains FILE]\n"
     "  skid-sim check SCENARIO_FILE [--gains FILE]\n"
     "  skid-sim tune SCENARIO_FILE... --controller iol|dfl|backstepping [--mode paper|firmware] [--evals N]\n"
-    "                [--seed S] [--box KEY=LO:HI]... [--joint mean|max] [--threads T] [--global-share F]\n"
+    "                [--seed S] [--box KEY=LO:HI]... [--joint mean|max|ratio] [--threads T] [--global-share F]\n"
     "                [--no-gain-checks] [--w-saturation W] [--w-effort W] [--w-margin W] [--out FILE] [--quiet]\n"
     "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
     "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n"
@@ -184,9 +184,11 @@ int cmd_run(int argc, char** argv) {
   if (mode == "firmware") {
     // The reference against the envelope first: a warning, not a refusal (docs/envelope.md).
     const skid::sim::FeasibilityReport check = skid::sim::check_reference(sc);
-    if (!check.feasible())
+    if (!check.feasible()) {
       std::printf("warning: %s: %s (skid-sim check %s for the table)\n", sc.robot.name, check.verdict().c_str(),
                   file.c_str());
+      if (const std::string a = check.advice(); !a.empty()) std::printf("%s", a.c_str());
+    }
   }
   int rc = 0;
   std::vector<std::string> stems;

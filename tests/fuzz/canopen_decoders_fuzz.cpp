@@ -140,7 +140,10 @@ void layout_frames(const hal::CanFrame& f) {
   double position = 0;
   if (decode_drive_position(kLayout, f, wheel, position)) SKID_FUZZ_CHECK(std::isfinite(position));
   LocalizationState s;
-  if (decode_localization_pose(kLayout, f, s)) SKID_FUZZ_CHECK(std::isfinite(s.x_m) && std::isfinite(s.y_m));
+  // A pose with either coordinate at the no-fix value (0x80000000) decodes as no fix with NaN coordinates, any other
+  // as a fix with finite ones.
+  if (decode_localization_pose(kLayout, f, s))
+    SKID_FUZZ_CHECK(s.fix ? std::isfinite(s.x_m) && std::isfinite(s.y_m) : std::isnan(s.x_m) && std::isnan(s.y_m));
   std::int16_t bam = 0;
   if (decode_localization_twist(kLayout, f, s, &bam)) {
     SKID_FUZZ_CHECK(std::isfinite(s.vx_mps) && std::isfinite(s.vy_mps) && std::isfinite(s.omega_radps));

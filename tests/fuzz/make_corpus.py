@@ -97,6 +97,8 @@ def frames():
         "emcy-and-nmt": emcy + nmt,
         "targets-and-controlwords": targets,
         "sdo-frames": sdo,
+        # the localization's no-fix pose (X = Y = 0x80000000), and each coordinate alone at that value
+        "pose-no-fix": pose(-2**31, -2**31) + pose(-2**31, 300) + pose(5000, -2**31) + cycle(1),
     }
 
 

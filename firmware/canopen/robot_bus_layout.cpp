@@ -46,14 +46,43 @@ int RobotBusLayout::wheel_of_node(std::uint8_t node) const {
 }
 
 namespace {
-PdoMapping make(std::initializer_list<PdoMapEntry> entries) {
+constexpr PdoMapping make(std::initializer_list<PdoMapEntry> entries) {
   PdoMapping m;
-  for (const PdoMapEntry& e : entries) m.add(e);
+  for (const PdoMapEntry& e : entries)
+    if (m.count < kMaxPdoEntries) m.entries[m.count++] = e;
   return m;
 }
+
+// the fixed mappings of docs/can-protocol.md, and their frame layouts (computed at compile time: the codec of
+// every cycle's frames does not validate them again)
+constexpr PdoMapping kControlwordRpdo = make({{od::kControlword, 0, 16}});
+constexpr PdoMapping kTargetRpdoMaster = make({{od::kTargetTorque, 0, 16},
+                                               {od::kTargetTorque, 0, 16},
+                                               {od::kTargetTorque, 0, 16},
+                                               {od::kTargetTorque, 0, 16}});
+constexpr PdoMapping kOwnTargetRpdo = make({{od::kTargetTorque, 0, 16}});
+constexpr PdoMapping kDriveTpdo1 = make({{od::kStatusword, 0, 16}, {od::kTorqueActual, 0, 16}, {od::kVelocityActual, 0, 32}});
+constexpr PdoMapping kDriveTpdo2 = make({{od::kPositionActual, 0, 32}});
+constexpr PdoMapping kLocalizationTpdo1 = make({{od::kLocalizationPose, 1, 32}, {od::kLocalizationPose, 2, 32}});
+constexpr PdoMapping kLocalizationTpdo2 = make({{od::kLocalizationTwist, 1, 16},
+                                                {od::kLocalizationTwist, 2, 16},
+                                                {od::kLocalizationTwist, 3, 16},
+                                                {od::kLocalizationTwist, 4, 16}});
+static_assert(kTargetRpdoMaster.count == kWheelCount);
+
+constexpr PdoLayout kControlwordRpdoLayout = pdo_layout(kControlwordRpdo);
+constexpr PdoLayout kTargetRpdoMasterLayout = pdo_layout(kTargetRpdoMaster);
+constexpr PdoLayout kOwnTargetRpdoLayout = pdo_layout(kOwnTargetRpdo);
+constexpr PdoLayout kDriveTpdo1Layout = pdo_layout(kDriveTpdo1);
+constexpr PdoLayout kDriveTpdo2Layout = pdo_layout(kDriveTpdo2);
+constexpr PdoLayout kLocalizationTpdo1Layout = pdo_layout(kLocalizationTpdo1);
+constexpr PdoLayout kLocalizationTpdo2Layout = pdo_layout(kLocalizationTpdo2);
+static_assert(kControlwordRpdoLayout.valid && kTargetRpdoMasterLayout.valid && kOwnTargetRpdoLayout.valid &&
+              kDriveTpdo1Layout.valid && kDriveTpdo2Layout.valid && kLocalizationTpdo1Layout.valid &&
+              kLocalizationTpdo2Layout.valid);
 }  // namespace
 
-PdoMapping controlword_rpdo_mapping() { return make({{od::kControlword, 0, 16}}); }
+PdoMapping controlword_rpdo_mapping() { return kControlwordRpdo; }
 
 PdoMapping target_rpdo_mapping(int wheel) {
   PdoMapping m;
@@ -62,27 +91,14 @@ PdoMapping target_rpdo_mapping(int wheel) {
   return m;
 }
 
-PdoMapping target_rpdo_master_mapping() {
-  PdoMapping m;
-  for (int i = 0; i < kWheelCount; ++i) m.add({od::kTargetTorque, 0, 16});
-  return m;
-}
+PdoMapping target_rpdo_master_mapping() { return kTargetRpdoMaster; }
 
-PdoMapping own_target_rpdo_mapping() { return make({{od::kTargetTorque, 0, 16}}); }
+PdoMapping own_target_rpdo_mapping() { return kOwnTargetRpdo; }
 
-PdoMapping drive_tpdo1_mapping() {
-  return make({{od::kStatusword, 0, 16}, {od::kTorqueActual, 0, 16}, {od::kVelocityActual, 0, 32}});
-}
-PdoMapping drive_tpdo2_mapping() { return make({{od::kPositionActual, 0, 32}}); }
-PdoMapping localization_tpdo1_mapping() {
-  return make({{od::kLocalizationPose, 1, 32}, {od::kLocalizationPose, 2, 32}});
-}
-PdoMapping localization_tpdo2_mapping() {
-  return make({{od::kLocalizationTwist, 1, 16},
-               {od::kLocalizationTwist, 2, 16},
-               {od::kLocalizationTwist, 3, 16},
-               {od::kLocalizationTwist, 4, 16}});
-}
+PdoMapping drive_tpdo1_mapping() { return kDriveTpdo1; }
+PdoMapping drive_tpdo2_mapping() { return kDriveTpdo2; }
+PdoMapping localization_tpdo1_mapping() { return kLocalizationTpdo1; }
+PdoMapping localization_tpdo2_mapping() { return kLocalizationTpdo2; }
 
 // ---- scalings ---------------------------------------------------------------------------------
 
@@ -167,7 +183,7 @@ namespace {
 
 std::uint64_t u(std::int64_t v) { return static_cast<std::uint64_t>(v); }
 
-hal::CanFrame encode(const PdoMapping& m, std::uint32_t cob, const std::uint64_t* values) {
+hal::CanFrame encode(const PdoLayout& m, std::uint32_t cob, const std::uint64_t* values) {
   hal::CanFrame f;
   encode_pdo(m, values, cob, f);
   return f;
@@ -182,7 +198,7 @@ bool on_id(const hal::CanFrame& f, std::uint32_t cob) {
 hal::CanFrame encode_torque_targets_raw(const RobotBusLayout& layout, const std::int16_t permille[kWheelCount]) {
   std::uint64_t v[kWheelCount];
   for (int i = 0; i < kWheelCount; ++i) v[i] = u(permille[i]);
-  return encode(target_rpdo_master_mapping(), layout.target_cob_id, v);
+  return encode(kTargetRpdoMasterLayout, layout.target_cob_id, v);
 }
 
 hal::CanFrame encode_torque_targets(const RobotBusLayout& layout, const double torque_nm[kWheelCount],
@@ -196,14 +212,14 @@ bool decode_torque_targets_raw(const RobotBusLayout& layout, const hal::CanFrame
                                std::int16_t permille[kWheelCount]) {
   if (!on_id(frame, layout.target_cob_id)) return false;
   std::uint64_t v[kMaxPdoEntries];
-  if (!decode_pdo(target_rpdo_master_mapping(), frame, v)) return false;
+  if (!decode_pdo(kTargetRpdoMasterLayout, frame, v)) return false;
   for (int i = 0; i < kWheelCount; ++i) permille[i] = static_cast<std::int16_t>(sign_extend(v[i], 16));
   return true;
 }
 
 hal::CanFrame encode_own_target(const RobotBusLayout& layout, int wheel, std::int16_t permille) {
   const std::uint64_t v[1] = {u(permille)};
-  return encode(own_target_rpdo_mapping(), layout.own_target_cob_id(wheel), v);
+  return encode(kOwnTargetRpdoLayout, layout.own_target_cob_id(wheel), v);
 }
 
 bool decode_own_target(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, std::int16_t& permille) {
@@ -212,7 +228,7 @@ bool decode_own_target(const RobotBusLayout& layout, const hal::CanFrame& frame,
   if (function_of(id) != function_code::kRpdo2) return false;
   const int w = layout.wheel_of_node(node_of(id));
   std::uint64_t v[kMaxPdoEntries];
-  if (w < 0 || !decode_pdo(own_target_rpdo_mapping(), frame, v)) return false;
+  if (w < 0 || !decode_pdo(kOwnTargetRpdoLayout, frame, v)) return false;
   wheel = w;
   permille = static_cast<std::int16_t>(sign_extend(v[0], 16));
   return true;
@@ -220,7 +236,7 @@ bool decode_own_target(const RobotBusLayout& layout, const hal::CanFrame& frame,
 
 hal::CanFrame encode_controlword_rpdo(const RobotBusLayout& layout, int wheel, std::uint16_t cw) {
   const std::uint64_t v[1] = {cw};
-  return encode(controlword_rpdo_mapping(), layout.controlword_cob_id(wheel), v);
+  return encode(kControlwordRpdoLayout, layout.controlword_cob_id(wheel), v);
 }
 
 bool decode_controlword_rpdo(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, std::uint16_t& cw) {
@@ -229,7 +245,7 @@ bool decode_controlword_rpdo(const RobotBusLayout& layout, const hal::CanFrame& 
   if (function_of(id) != function_code::kRpdo1) return false;
   const int w = layout.wheel_of_node(node_of(id));
   std::uint64_t v[kMaxPdoEntries];
-  if (w < 0 || !decode_pdo(controlword_rpdo_mapping(), frame, v)) return false;
+  if (w < 0 || !decode_pdo(kControlwordRpdoLayout, frame, v)) return false;
   wheel = w;
   cw = static_cast<std::uint16_t>(v[0]);
   return true;
@@ -239,7 +255,7 @@ hal::CanFrame encode_drive_feedback(const RobotBusLayout& layout, int wheel, con
                                     bool* saturated) {
   const std::uint64_t v[3] = {fb.statusword, u(torque_to_permille(fb.torque_nm, rated_nm, saturated)),
                               u(quantize_i32(fb.velocity_radps, scale::kWheelVelocityRadps, saturated))};
-  return encode(drive_tpdo1_mapping(), layout.drive_tpdo1_cob_id(wheel), v);
+  return encode(kDriveTpdo1Layout, layout.drive_tpdo1_cob_id(wheel), v);
 }
 
 bool decode_drive_feedback(const RobotBusLayout& layout, const hal::CanFrame& frame,
@@ -249,7 +265,7 @@ bool decode_drive_feedback(const RobotBusLayout& layout, const hal::CanFrame& fr
   if (function_of(id) != function_code::kTpdo1) return false;
   const int w = layout.wheel_of_node(node_of(id));
   std::uint64_t v[kMaxPdoEntries];
-  if (w < 0 || !decode_pdo(drive_tpdo1_mapping(), frame, v)) return false;
+  if (w < 0 || !decode_pdo(kDriveTpdo1Layout, frame, v)) return false;
   wheel = w;
   fb.statusword = static_cast<std::uint16_t>(v[0]);
   fb.torque_nm = permille_to_torque(static_cast<std::int16_t>(sign_extend(v[1], 16)), rated_nm[w]);
@@ -259,7 +275,7 @@ bool decode_drive_feedback(const RobotBusLayout& layout, const hal::CanFrame& fr
 
 hal::CanFrame encode_drive_position(const RobotBusLayout& layout, int wheel, double position_rad, bool* saturated) {
   const std::uint64_t v[1] = {u(quantize_i32(position_rad, scale::kWheelPositionRad, saturated))};
-  return encode(drive_tpdo2_mapping(), layout.drive_tpdo2_cob_id(wheel), v);
+  return encode(kDriveTpdo2Layout, layout.drive_tpdo2_cob_id(wheel), v);
 }
 
 bool decode_drive_position(const RobotBusLayout& layout, const hal::CanFrame& frame, int& wheel, double& position_rad) {
@@ -268,7 +284,7 @@ bool decode_drive_position(const RobotBusLayout& layout, const hal::CanFrame& fr
   if (function_of(id) != function_code::kTpdo2) return false;
   const int w = layout.wheel_of_node(node_of(id));
   std::uint64_t v[kMaxPdoEntries];
-  if (w < 0 || !decode_pdo(drive_tpdo2_mapping(), frame, v)) return false;
+  if (w < 0 || !decode_pdo(kDriveTpdo2Layout, frame, v)) return false;
   wheel = w;
   position_rad = static_cast<double>(sign_extend(v[0], 32)) * scale::kWheelPositionRad;
   return true;
@@ -278,7 +294,7 @@ hal::CanFrame encode_localization_pose(const RobotBusLayout& layout, const Local
   const bool fix = s.fix && finite(s.x_m) && finite(s.y_m);
   const std::uint64_t v[2] = {u(fix ? quantize_pose(s.x_m, saturated) : kPoseNoFix),
                               u(fix ? quantize_pose(s.y_m, saturated) : kPoseNoFix)};
-  return encode(localization_tpdo1_mapping(), layout.localization_tpdo1_cob_id(), v);
+  return encode(kLocalizationTpdo1Layout, layout.localization_tpdo1_cob_id(), v);
 }
 
 hal::CanFrame encode_localization_twist(const RobotBusLayout& layout, const LocalizationState& s, bool* saturated) {
@@ -286,12 +302,12 @@ hal::CanFrame encode_localization_twist(const RobotBusLayout& layout, const Loca
                               u(quantize_i16(s.vx_mps, scale::kVelocityMps, saturated)),
                               u(quantize_i16(s.vy_mps, scale::kVelocityMps, saturated)),
                               u(quantize_i16(s.omega_radps, scale::kOmegaRadps, saturated))};
-  return encode(localization_tpdo2_mapping(), layout.localization_tpdo2_cob_id(), v);
+  return encode(kLocalizationTpdo2Layout, layout.localization_tpdo2_cob_id(), v);
 }
 
 bool decode_localization_pose(const RobotBusLayout& layout, const hal::CanFrame& frame, LocalizationState& s) {
   std::uint64_t v[kMaxPdoEntries];
-  if (!on_id(frame, layout.localization_tpdo1_cob_id()) || !decode_pdo(localization_tpdo1_mapping(), frame, v))
+  if (!on_id(frame, layout.localization_tpdo1_cob_id()) || !decode_pdo(kLocalizationTpdo1Layout, frame, v))
     return false;
   const std::int64_t x = sign_extend(v[0], 32), y = sign_extend(v[1], 32);
   s.fix = x != kPoseNoFix && y != kPoseNoFix;
@@ -303,7 +319,7 @@ bool decode_localization_pose(const RobotBusLayout& layout, const hal::CanFrame&
 bool decode_localization_twist(const RobotBusLayout& layout, const hal::CanFrame& frame, LocalizationState& s,
                                std::int16_t* theta_bam) {
   std::uint64_t v[kMaxPdoEntries];
-  if (!on_id(frame, layout.localization_tpdo2_cob_id()) || !decode_pdo(localization_tpdo2_mapping(), frame, v))
+  if (!on_id(frame, layout.localization_tpdo2_cob_id()) || !decode_pdo(kLocalizationTpdo2Layout, frame, v))
     return false;
   const std::int16_t bam = static_cast<std::int16_t>(sign_extend(v[0], 16));
   if (theta_bam != nullptr) *theta_bam = bam;

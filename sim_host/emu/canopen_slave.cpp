@@ -64,7 +64,13 @@ void CanopenSlave::reset_dictionary() {
     return a.index != b.index ? a.index < b.index : a.sub < b.sub;
   });
   od_ = canopen::OdTable(entries_.data(), entries_.size());
+  ++generation_;
   od_.set_hook(&hook_);
+  sync_window_ = od_.find(od::kSynchronousWindowLength, 0);
+  consumer_entry_ = od_.find(od::kConsumerHeartbeatTime, 1);
+  sync_overflow_ = od_.find(od::kSyncCounterOverflow, 0);
+  for (int i = 0; i < kPdos; ++i)
+    rpdo_timer_[i] = od_.find(static_cast<std::uint16_t>(od::kRpdoComm + i), od::kPdoEventTimerSub);
   for (int i = 0; i < kPdos; ++i) {
     tpdo_[i].valid = rpdo_[i].valid = false;
     rpdo_armed_[i] = rpdo_expired_[i] = false;
@@ -82,23 +88,62 @@ void CanopenSlave::configure_pdos() {
                                        t.comm, t.map) &&
               t.comm.enabled() && t.map.count > 0;
     if (t.valid) tpdo_sched_[i].configure(t.comm.transmission_type, t.comm.sync_start);
+    bind(t, true);
     Pdo& r = rpdo_[i];
     r.valid = canopen::read_pdo_config(od_, static_cast<std::uint16_t>(0x1400 + n), static_cast<std::uint16_t>(0x1600 + n),
                                        r.comm, r.map) &&
               r.comm.enabled() && r.map.count > 0;
     if (r.valid) rpdo_latch_[i].configure(r.comm.transmission_type);
+    bind(r, false);
     rpdo_armed_[i] = rpdo_expired_[i] = false;
   }
   heartbeat_.configure(node_, static_cast<std::uint16_t>(od_.get(od::kHeartbeatProducer, 0)));
   heartbeat_.start(now_us_);
 }
 
-std::uint8_t CanopenSlave::consumer_node() const {
-  return static_cast<std::uint8_t>(od_.get(od::kConsumerHeartbeatTime, 1) >> 16);
+void CanopenSlave::bind(Pdo& pdo, bool tpdo) {
+  pdo.transferable = pdo.valid;
+  for (int i = 0; i < canopen::kMaxPdoEntries; ++i) pdo.bound[i] = nullptr;
+  pdo.layout = canopen::pdo_layout(pdo.map);
+  if (!pdo.valid) return;
+  for (int i = 0; i < pdo.map.count; ++i) {
+    const canopen::PdoMapEntry& m = pdo.map.entries[i];
+    if (m.is_dummy()) continue;
+    // the checks of encode_pdo_from_od / decode_pdo_to_od, on properties fixed when the dictionary was built
+    OdEntry* e = od_.find(m.index, m.sub);
+    const bool ok = e != nullptr && od_.mappable_bits(m.index, m.sub) == m.bits &&
+                    (tpdo ? e->access != OdAccess::kWriteOnly : m.bits % 8 == 0);
+    pdo.bound[i] = ok ? e : nullptr;
+    pdo.transferable = pdo.transferable && ok;
+  }
 }
 
+bool CanopenSlave::encode_tpdo(const Pdo& pdo, hal::CanFrame& out) const {
+  if (!pdo.transferable) return false;  // encode_pdo_from_od would abort at the entry that is not bound
+  std::uint64_t values[canopen::kMaxPdoEntries] = {};
+  for (int i = 0; i < pdo.map.count; ++i)
+    if (pdo.bound[i] != nullptr) values[i] = pdo.bound[i]->value;
+  return canopen::encode_pdo(pdo.layout, values, pdo.comm.can_id(), out);
+}
+
+bool CanopenSlave::decode_rpdo(const Pdo& pdo, const hal::CanFrame& frame) {
+  std::uint64_t values[canopen::kMaxPdoEntries] = {};
+  if (!canopen::decode_pdo(pdo.layout, frame, values)) return false;
+  for (int i = 0; i < pdo.map.count; ++i) {
+    const canopen::PdoMapEntry& m = pdo.map.entries[i];
+    if (m.is_dummy()) continue;
+    if (pdo.bound[i] == nullptr) return false;  // the entries before it stay written, as with decode_pdo_to_od
+    if (od_.write_entry(*pdo.bound[i], static_cast<std::uint32_t>(values[i]), static_cast<std::uint8_t>(m.bits / 8)) !=
+        canopen::sdo_abort::kNone)
+      return false;
+  }
+  return true;
+}
+
+std::uint8_t CanopenSlave::consumer_node() const { return static_cast<std::uint8_t>(value_of(consumer_entry_) >> 16); }
+
 std::uint16_t CanopenSlave::consumer_time_ms() const {
-  return static_cast<std::uint16_t>(od_.get(od::kConsumerHeartbeatTime, 1) & 0xFFFFu);
+  return static_cast<std::uint16_t>(value_of(consumer_entry_) & 0xFFFFu);
 }
 
 void CanopenSlave::send_emcy(std::uint16_t code, canopen::FrameSink& sink) {
@@ -144,14 +189,14 @@ bool CanopenSlave::on_frame(const hal::CanFrame& frame, canopen::FrameSink& sink
     rpdo_armed_[i] = true;
     rpdo_expired_[i] = false;
     rpdo_last_us_[i] = now_us_;
-    const std::uint32_t window_us = od_.get(od::kSynchronousWindowLength, 0);
+    const std::uint32_t window_us = value_of(sync_window_);
     if (canopen::is_synchronous(rpdo_[i].comm.transmission_type) && window_us != 0 && synced_ &&
         now_us_ - last_sync_us_ > window_us) {
       ++late_sync_rpdos_;  // outside the SYNC window: discarded (CiA 301)
       return true;
     }
     if (rpdo_latch_[i].on_frame(frame)) {
-      if (canopen::decode_pdo_to_od(rpdo_[i].map, frame, od_) == 0) on_rpdo(i + 1);
+      if (decode_rpdo(rpdo_[i], frame)) on_rpdo(i + 1);
     }
     return true;
   }
@@ -160,7 +205,7 @@ bool CanopenSlave::on_frame(const hal::CanFrame& frame, canopen::FrameSink& sink
 
 bool CanopenSlave::accept_sync(const canopen::SyncMessage& sync, canopen::FrameSink& sink) {
   if (nmt_ == NmtState::kBootUp) return false;
-  const bool counter_expected = od_.get(od::kSyncCounterOverflow, 0) > 1;
+  const bool counter_expected = value_of(sync_overflow_) > 1;
   if (sync.has_counter != counter_expected) {
     if (!sync_length_error_) send_emcy(emcy_code::kSyncLength, sink);
     sync_length_error_ = true;
@@ -176,7 +221,7 @@ void CanopenSlave::latch_on_sync() {
   if (nmt_ != NmtState::kOperational) return;
   for (int i = 0; i < kPdos; ++i) {
     hal::CanFrame f;
-    if (rpdo_[i].valid && rpdo_latch_[i].on_sync(f) && canopen::decode_pdo_to_od(rpdo_[i].map, f, od_) == 0) on_rpdo(i + 1);
+    if (rpdo_[i].valid && rpdo_latch_[i].on_sync(f) && decode_rpdo(rpdo_[i], f)) on_rpdo(i + 1);
   }
 }
 
@@ -197,8 +242,7 @@ void CanopenSlave::process_timers(std::uint64_t now_us, canopen::FrameSink& sink
   }
   if (nmt_ != NmtState::kOperational) return;  // RPDOs are processed in operational only
   for (int i = 0; i < kPdos; ++i) {
-    const std::uint64_t timer_us =
-        std::uint64_t{od_.get(static_cast<std::uint16_t>(od::kRpdoComm + i), od::kPdoEventTimerSub)} * 1000u;
+    const std::uint64_t timer_us = std::uint64_t{value_of(rpdo_timer_[i])} * 1000u;
     if (!rpdo_[i].valid || !rpdo_armed_[i] || rpdo_expired_[i] || timer_us == 0) continue;
     if (now_us_ - rpdo_last_us_[i] <= timer_us) continue;
     rpdo_expired_[i] = true;
@@ -212,7 +256,7 @@ bool CanopenSlave::tpdo_on_sync(int n, const canopen::SyncMessage& sync, canopen
   if (nmt_ != NmtState::kOperational || !t.valid) return false;
   if (!tpdo_sched_[n - 1].on_sync(sync.has_counter, sync.counter)) return false;
   hal::CanFrame out;
-  if (canopen::encode_pdo_from_od(t.map, od_, t.comm.can_id(), out) != 0) return false;
+  if (!encode_tpdo(t, out)) return false;
   sink.send(out, hal::kNoTxDeadline);  // the emulated nodes send their PDOs without a deadline
   return true;
 }

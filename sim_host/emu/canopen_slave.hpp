@@ -102,15 +102,50 @@ class CanopenSlave {
   /// The communication objects every node has: 0x1006, 0x1007, 0x1016 (one entry), 0x1017, 0x1019 (0).
   static void add_communication_entries(std::vector<canopen::OdEntry>& e);
   void reset_dictionary();
+  /// One object of the node's own dictionary that the application reads or writes every cycle: found at its first
+  /// use after each reset of the dictionary, then used without a lookup. get() and set() are OdTable::get / set.
+  struct Object {
+    std::uint16_t index;
+    std::uint8_t sub;
+    mutable canopen::OdEntry* entry = nullptr;
+    mutable std::uint32_t generation = 0;  ///< the dictionary's generation entry belongs to (0: not yet found)
+  };
+  std::uint32_t get(const Object& o) const { return value_of(resolve(o)); }
+  bool set(const Object& o, std::uint32_t value) {
+    canopen::OdEntry* e = resolve(o);
+    if (e == nullptr) return false;
+    canopen::OdTable::assign(*e, value);
+    return true;
+  }
   /// EMCY with code (error register 0x11: generic + communication), in pre-operational and operational only.
   void send_emcy(std::uint16_t code, canopen::FrameSink& sink);
 
  private:
+  /// A PDO as configured when the node entered operational, with its mapped objects bound to the dictionary's
+  /// entries (the mapping cannot change while the PDO is valid, the entries do not move until the next reset):
+  /// the PDOs of every cycle then read and write their objects without a lookup.
   struct Pdo {
     canopen::PdoCommParams comm;
     canopen::PdoMapping map;
     bool valid = false;
+    canopen::PdoLayout layout;  ///< of map
+    /// Per mapping entry: the object, or nullptr for a dummy entry and for one that cannot be transferred as mapped
+    /// (absent, not mappable with that length, or write-only in a TPDO).
+    canopen::OdEntry* bound[canopen::kMaxPdoEntries] = {};
+    bool transferable = false;  ///< every non-dummy entry bound (TPDO: sent; RPDO: written up to the first gap)
   };
+  void bind(Pdo& pdo, bool tpdo);
+  /// encode_pdo_from_od / decode_pdo_to_od through the bound entries: the same frames, writes and results.
+  bool encode_tpdo(const Pdo& pdo, hal::CanFrame& out) const;
+  bool decode_rpdo(const Pdo& pdo, const hal::CanFrame& frame);
+  static std::uint32_t value_of(const canopen::OdEntry* e) { return e != nullptr ? e->value : 0u; }
+  canopen::OdEntry* resolve(const Object& o) const {
+    if (o.generation != generation_) {
+      o.entry = const_cast<canopen::OdTable&>(od_).find(o.index, o.sub);
+      o.generation = generation_;
+    }
+    return o.entry;
+  }
   /// The PDO rules and the SYNC objects' rules; watches 0x1016 (a new entry restarts its monitoring).
   class Hook final : public canopen::OdWriteHook {
    public:
@@ -128,6 +163,13 @@ class CanopenSlave {
   std::uint8_t node_;
   std::vector<canopen::OdEntry> entries_;
   canopen::OdTable od_{nullptr, 0};
+  std::uint32_t generation_ = 0;  ///< counts the resets of the dictionary (Object's entries belong to one)
+  // the communication objects the node reads on every frame, SYNC and timer check (bound at every reset;
+  // nullptr when the dictionary lacks one: read as 0, as OdTable::get does)
+  const canopen::OdEntry* sync_window_ = nullptr;    ///< 0x1007
+  const canopen::OdEntry* consumer_entry_ = nullptr;  ///< 0x1016 sub 1
+  const canopen::OdEntry* sync_overflow_ = nullptr;   ///< 0x1019
+  const canopen::OdEntry* rpdo_timer_[kPdos] = {};    ///< 0x1400+n sub 5
   Hook hook_{*this};
   canopen::SdoServer server_;
   canopen::NmtState nmt_ = canopen::NmtState::kBootUp;

@@ -52,7 +52,7 @@ void DriveEmulator::build_dictionary(std::vector<canopen::OdEntry>& e) {
 }
 
 void DriveEmulator::update_statusword() {
-  od().set(od::kStatusword, 0, device_.statusword());
+  set(statusword_, device_.statusword());
 }
 
 void DriveEmulator::on_reset() {
@@ -79,11 +79,11 @@ void DriveEmulator::on_rpdo(int n) {
   // RPDO1 carries the controlword (docs/can-protocol.md); every reception is a command.
   if (n == canopen::kDriveControlwordRpdo) {
     const bool was_on = operation_enabled();
-    device_.on_controlword(static_cast<std::uint16_t>(od().get(od::kControlword, 0)));
+    device_.on_controlword(static_cast<std::uint16_t>(get(controlword_)));
     note_torque(was_on, TorqueOffReason::kControlword, time_us());
   }
   update_statusword();
-  od().set(od::kModesOfOperationDisplay, 0, od().get(od::kModesOfOperation, 0));
+  set(modes_display_, get(modes_));
 }
 
 void DriveEmulator::on_nmt(canopen::NmtState state) {
@@ -134,13 +134,13 @@ void DriveEmulator::cycle(std::uint64_t now_us) {
 
 bool DriveEmulator::operation_enabled() const {
   return nmt() == canopen::NmtState::kOperational && device_.operation_enabled() &&
-         static_cast<std::int8_t>(od().get(od::kModesOfOperation, 0)) == od::kModeCyclicSynchronousTorque;
+         static_cast<std::int8_t>(get(modes_)) == od::kModeCyclicSynchronousTorque;
 }
 
 double DriveEmulator::torque_target_nm() const {
   if (!operation_enabled()) return 0.0;
-  const auto target = static_cast<std::int16_t>(od().get(od::kTargetTorque, 0));
-  const double limit = static_cast<double>(od().get(od::kMaxTorque, 0) & 0xFFFFu);
+  const auto target = static_cast<std::int16_t>(get(target_torque_));
+  const double limit = static_cast<double>(get(max_torque_) & 0xFFFFu);
   const double permille = std::fmax(-limit, std::fmin(limit, static_cast<double>(target)));
   return permille * canopen::scale::kTorquePerPermille * rated_nm_;
 }
@@ -148,10 +148,10 @@ double DriveEmulator::torque_target_nm() const {
 void DriveEmulator::set_actual(double torque_nm, double velocity_radps, double position_rad) {
   bool sat = false;
   update_statusword();
-  od().set(od::kTorqueActual, 0, static_cast<std::uint16_t>(canopen::torque_to_permille(torque_nm, rated_nm_, &sat)));
-  od().set(od::kVelocityActual, 0,
+  set(torque_actual_, static_cast<std::uint16_t>(canopen::torque_to_permille(torque_nm, rated_nm_, &sat)));
+  set(velocity_actual_,
            static_cast<std::uint32_t>(canopen::quantize_i32(velocity_radps, canopen::scale::kWheelVelocityRadps, &sat)));
-  od().set(od::kPositionActual, 0,
+  set(position_actual_,
            static_cast<std::uint32_t>(canopen::quantize_i32(position_rad, canopen::scale::kWheelPositionRad, &sat)));
 }
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "canopen/402/cia402.hpp"
+#include "canopen/robot_bus_layout.hpp"
 #include "emu/canopen_slave.hpp"
 
 namespace skid::emu {
@@ -82,6 +83,16 @@ class DriveEmulator final : public CanopenSlave {
   void note_torque(bool was_on, TorqueOffReason reason, std::uint64_t deadline_us, std::int16_t option = 0);
   void update_statusword();
 
+  // the objects of every cycle
+  Object controlword_{canopen::od::kControlword, 0};
+  Object statusword_{canopen::od::kStatusword, 0};
+  Object modes_{canopen::od::kModesOfOperation, 0};
+  Object modes_display_{canopen::od::kModesOfOperationDisplay, 0};
+  Object target_torque_{canopen::od::kTargetTorque, 0};
+  Object max_torque_{canopen::od::kMaxTorque, 0};
+  Object torque_actual_{canopen::od::kTorqueActual, 0};
+  Object velocity_actual_{canopen::od::kVelocityActual, 0};
+  Object position_actual_{canopen::od::kPositionActual, 0};
   double rated_nm_;
   DriveEmulatorOptions options_;
   canopen::Cia402Device device_;

@@ -27,12 +27,12 @@ void LocalizationEmulator::set_state(const model::StateVector<double>& x) {
   auto u16 = [](std::int16_t v) { return static_cast<std::uint32_t>(static_cast<std::uint16_t>(v)); };
   // Without a valid X and Y (not finite) the node reports "no fix" in both (canopen::kPoseNoFix).
   const bool fix = std::isfinite(x[model::kX]) && std::isfinite(x[model::kY]);
-  od().set(od::kLocalizationPose, 1, u32(fix ? canopen::quantize_pose(x[model::kX], &sat) : canopen::kPoseNoFix));
-  od().set(od::kLocalizationPose, 2, u32(fix ? canopen::quantize_pose(x[model::kY], &sat) : canopen::kPoseNoFix));
-  od().set(od::kLocalizationTwist, 1, u16(canopen::theta_to_bam(x[model::kTheta], &sat)));
-  od().set(od::kLocalizationTwist, 2, u16(canopen::quantize_i16(x[model::kVx], scale::kVelocityMps, &sat)));
-  od().set(od::kLocalizationTwist, 3, u16(canopen::quantize_i16(x[model::kVy], scale::kVelocityMps, &sat)));
-  od().set(od::kLocalizationTwist, 4, u16(canopen::quantize_i16(x[model::kOmega], scale::kOmegaRadps, &sat)));
+  set(pose_[0], u32(fix ? canopen::quantize_pose(x[model::kX], &sat) : canopen::kPoseNoFix));
+  set(pose_[1], u32(fix ? canopen::quantize_pose(x[model::kY], &sat) : canopen::kPoseNoFix));
+  set(twist_[0], u16(canopen::theta_to_bam(x[model::kTheta], &sat)));
+  set(twist_[1], u16(canopen::quantize_i16(x[model::kVx], scale::kVelocityMps, &sat)));
+  set(twist_[2], u16(canopen::quantize_i16(x[model::kVy], scale::kVelocityMps, &sat)));
+  set(twist_[3], u16(canopen::quantize_i16(x[model::kOmega], scale::kOmegaRadps, &sat)));
 }
 
 }  // namespace skid::emu

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "canopen/robot_bus_layout.hpp"
 #include "emu/canopen_slave.hpp"
 #include "model/vehicle_state.hpp"
 
@@ -20,6 +21,13 @@ class LocalizationEmulator final : public CanopenSlave {
 
  protected:
   void build_dictionary(std::vector<canopen::OdEntry>& e) override;
+
+ private:
+  Object pose_[2] = {{canopen::od::kLocalizationPose, 1}, {canopen::od::kLocalizationPose, 2}};
+  Object twist_[4] = {{canopen::od::kLocalizationTwist, 1},
+                      {canopen::od::kLocalizationTwist, 2},
+                      {canopen::od::kLocalizationTwist, 3},
+                      {canopen::od::kLocalizationTwist, 4}};
 };
 
 }  // namespace skid::emu

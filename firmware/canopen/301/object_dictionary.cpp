@@ -65,7 +65,7 @@ std::uint32_t OdTable::get(std::uint16_t index, std::uint8_t sub) const {
 bool OdTable::set(std::uint16_t index, std::uint8_t sub, std::uint32_t value) {
   OdEntry* e = find(index, sub);
   if (e == nullptr) return false;
-  e->value = e->size < 4 ? value & ((1u << (8 * e->size)) - 1u) : value;
+  assign(*e, value);
   return true;
 }
 
@@ -81,16 +81,20 @@ SdoAbortCode OdTable::read(std::uint16_t index, std::uint8_t sub, std::uint32_t&
 SdoAbortCode OdTable::write(std::uint16_t index, std::uint8_t sub, std::uint32_t value, std::uint8_t size) {
   OdEntry* e = find(index, sub);
   if (e == nullptr) return has_index(index) ? sdo_abort::kSubIndexDoesNotExist : sdo_abort::kObjectDoesNotExist;
-  if (e->access == OdAccess::kReadOnly) return sdo_abort::kReadOnly;
-  if (size != 0 && size > e->size) return sdo_abort::kLengthTooHigh;
-  if (size != 0 && size < e->size) return sdo_abort::kLengthTooLow;
-  const std::uint32_t v = e->size < 4 ? value & ((1u << (8 * e->size)) - 1u) : value;
+  return write_entry(*e, value, size);
+}
+
+SdoAbortCode OdTable::write_entry(OdEntry& e, std::uint32_t value, std::uint8_t size) {
+  if (e.access == OdAccess::kReadOnly) return sdo_abort::kReadOnly;
+  if (size != 0 && size > e.size) return sdo_abort::kLengthTooHigh;
+  if (size != 0 && size < e.size) return sdo_abort::kLengthTooLow;
+  const std::uint32_t v = e.size < 4 ? value & ((1u << (8 * e.size)) - 1u) : value;
   if (hook_ != nullptr) {
-    const SdoAbortCode veto = hook_->before_write(*this, *e, v);
+    const SdoAbortCode veto = hook_->before_write(*this, e, v);
     if (veto != sdo_abort::kNone) return veto;
   }
-  e->value = v;
-  if (hook_ != nullptr) hook_->after_write(*this, *e);
+  e.value = v;
+  if (hook_ != nullptr) hook_->after_write(*this, e);
   return sdo_abort::kNone;
 }
 

@@ -50,9 +50,10 @@ class OdWriteHook {
 };
 
 /// Lookups are a binary search when the entries are in strictly ascending (index, sub) order (checked once at
-/// construction), else a linear scan (the first match); either finds the same entry. A small direct-mapped cache
-/// of the last positions found answers the repeated lookups of the PDOs and timers (one table per node; the cache
-/// makes concurrent lookups on one table from several threads unsafe).
+/// construction), else a linear scan (the first match); either finds the same entry. A direct-mapped cache of the
+/// last positions found (256 slots: the 20-odd objects a node touches every cycle rarely share one) answers the
+/// repeated lookups of the application and the timers (one table per node; the cache makes concurrent lookups on
+/// one table from several threads unsafe). Entry pointers stay valid as long as the caller's array does.
 class OdTable final : public ObjectDictionary {
  public:
   OdTable(OdEntry* entries, std::size_t count);
@@ -61,6 +62,10 @@ class OdTable final : public ObjectDictionary {
 
   SdoAbortCode read(std::uint16_t index, std::uint8_t sub, std::uint32_t& value, std::uint8_t& size) const override;
   SdoAbortCode write(std::uint16_t index, std::uint8_t sub, std::uint32_t value, std::uint8_t size) override;
+  /// write() on an entry of this table found before (a PDO's mapped object, bound when the PDO is configured):
+  /// the access and length checks and the hook, without the lookup; the same result as
+  /// write(entry.index, entry.sub, value, size).
+  SdoAbortCode write_entry(OdEntry& entry, std::uint32_t value, std::uint8_t size);
   std::uint8_t mappable_bits(std::uint16_t index, std::uint8_t sub) const override;
 
   /// Local (device-side) access without access rights or hook: the application's view.
@@ -68,6 +73,10 @@ class OdTable final : public ObjectDictionary {
   const OdEntry* find(std::uint16_t index, std::uint8_t sub) const;
   std::uint32_t get(std::uint16_t index, std::uint8_t sub) const;  ///< 0 when absent
   bool set(std::uint16_t index, std::uint8_t sub, std::uint32_t value);  ///< false when absent
+  /// set() on an entry found before: the value cut to the entry's size.
+  static void assign(OdEntry& entry, std::uint32_t value) {
+    entry.value = entry.size < 4 ? value & ((1u << (8 * entry.size)) - 1u) : value;
+  }
   bool has_index(std::uint16_t index) const;
   /// Whether lookups are a binary search (entries in strictly ascending (index, sub) order).
   bool sorted() const { return sorted_; }
@@ -76,7 +85,7 @@ class OdTable final : public ObjectDictionary {
   std::size_t position(std::uint16_t index, std::uint8_t sub) const;  ///< count_ when absent
   std::size_t search(std::uint32_t key) const;                        ///< count_ when absent
 
-  static constexpr unsigned kCacheBits = 6;
+  static constexpr unsigned kCacheBits = 8;
   static constexpr std::size_t kCacheSlots = std::size_t{1} << kCacheBits;
   static constexpr std::uint16_t kNoPosition = 0xFFFF;
 

@@ -16,19 +16,9 @@ int PdoMapping::total_bits() const {
   return bits;
 }
 
-bool PdoMapping::valid() const {
-  if (count > kMaxPdoEntries) return false;
-  for (int i = 0; i < count; ++i) {
-    const PdoMapEntry& e = entries[i];
-    if (e.bits == 0 || e.bits > kMaxPdoBits) return false;
-    if (e.is_dummy() && (e.sub != 0 || e.bits != dummy_bits(e.index))) return false;
-  }
-  return total_bits() <= kMaxPdoBits;
-}
+bool PdoMapping::valid() const { return pdo_layout(*this).valid; }
 
 namespace {
-
-std::uint64_t field_mask(int bits) { return bits >= 64 ? ~0ull : (1ull << bits) - 1ull; }
 
 std::uint64_t payload_of(const hal::CanFrame& f) {
   std::uint64_t p = 0;
@@ -38,31 +28,29 @@ std::uint64_t payload_of(const hal::CanFrame& f) {
 
 }  // namespace
 
-bool encode_pdo(const PdoMapping& mapping, const std::uint64_t* values, std::uint32_t cob, hal::CanFrame& out) {
-  if (!mapping.valid()) return false;
+bool encode_pdo(const PdoLayout& layout, const std::uint64_t* values, std::uint32_t cob, hal::CanFrame& out) {
+  if (!layout.valid) return false;
   std::uint64_t payload = 0;
-  int offset = 0;
-  for (int i = 0; i < mapping.count; ++i) {
-    const PdoMapEntry& e = mapping.entries[i];
-    if (!e.is_dummy()) payload |= (values[i] & field_mask(e.bits)) << offset;
-    offset += e.bits;
-  }
-  out = hal::CanFrame::standard(cob, mapping.dlc());
-  for (int i = 0; i < 8; ++i) out.data[i] = i < out.dlc ? static_cast<std::uint8_t>(payload >> (8 * i)) : 0;
+  for (int i = 0; i < layout.count; ++i) payload |= (values[i] & layout.mask[i]) << layout.offset[i];
+  out = hal::CanFrame::standard(cob, layout.dlc);
+  for (int i = 0; i < 8; ++i) out.data[i] = i < layout.dlc ? static_cast<std::uint8_t>(payload >> (8 * i)) : 0;
   return true;
 }
 
-bool decode_pdo(const PdoMapping& mapping, const hal::CanFrame& frame, std::uint64_t* values) {
-  if (!mapping.valid() || frame.dlc < mapping.dlc() || frame.dlc > 8) return false;
+bool decode_pdo(const PdoLayout& layout, const hal::CanFrame& frame, std::uint64_t* values) {
+  if (!layout.valid || frame.dlc < layout.dlc || frame.dlc > 8) return false;
   std::uint64_t payload = payload_of(frame);
-  if (frame.dlc < 8) payload &= field_mask(8 * frame.dlc);
-  int offset = 0;
-  for (int i = 0; i < mapping.count; ++i) {
-    const PdoMapEntry& e = mapping.entries[i];
-    values[i] = e.is_dummy() ? 0 : (payload >> offset) & field_mask(e.bits);
-    offset += e.bits;
-  }
+  if (frame.dlc < 8) payload &= (1ull << (8 * frame.dlc)) - 1ull;
+  for (int i = 0; i < layout.count; ++i) values[i] = (payload >> layout.offset[i]) & layout.mask[i];
   return true;
+}
+
+bool encode_pdo(const PdoMapping& mapping, const std::uint64_t* values, std::uint32_t cob, hal::CanFrame& out) {
+  return encode_pdo(pdo_layout(mapping), values, cob, out);
+}
+
+bool decode_pdo(const PdoMapping& mapping, const hal::CanFrame& frame, std::uint64_t* values) {
+  return decode_pdo(pdo_layout(mapping), frame, values);
 }
 
 SdoAbortCode encode_pdo_from_od(const PdoMapping& mapping, const ObjectDictionary& od, std::uint32_t cob,

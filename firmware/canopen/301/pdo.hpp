@@ -64,6 +64,41 @@ struct PdoMapping {
   bool valid() const;
 };
 
+/// A valid mapping's place in the frame, computed once (a PDO as configured, or a mapping fixed at compile time):
+/// the codec of every frame then neither validates the mapping again nor recounts its length. Entries are packed
+/// from bit 0 in mapping order; a dummy entry has mask 0.
+struct PdoLayout {
+  std::uint8_t count = 0;
+  std::uint8_t dlc = 0;  ///< ceil(total bits / 8)
+  bool valid = false;    ///< false: the mapping was invalid (count 0, the codec refuses every frame)
+  std::uint8_t offset[kMaxPdoEntries] = {};
+  std::uint64_t mask[kMaxPdoEntries] = {};
+};
+
+/// The layout of mapping (valid == mapping.valid()).
+constexpr PdoLayout pdo_layout(const PdoMapping& mapping) {
+  PdoLayout l;
+  if (mapping.count > kMaxPdoEntries) return l;
+  int offset = 0;
+  for (int i = 0; i < mapping.count; ++i) {
+    const PdoMapEntry& e = mapping.entries[i];
+    if (e.bits == 0 || e.bits > kMaxPdoBits) return PdoLayout{};
+    if (e.is_dummy() && (e.sub != 0 || e.bits != dummy_bits(e.index))) return PdoLayout{};
+    if (offset + e.bits > kMaxPdoBits) return PdoLayout{};
+    l.offset[i] = static_cast<std::uint8_t>(offset);
+    l.mask[i] = e.is_dummy() ? 0 : (e.bits >= 64 ? ~0ull : (1ull << e.bits) - 1ull);
+    offset += e.bits;
+  }
+  l.count = mapping.count;
+  l.dlc = static_cast<std::uint8_t>((offset + 7) / 8);
+  l.valid = true;
+  return l;
+}
+
+/// The codec by a layout: the same frames and values as encode_pdo / decode_pdo by its mapping.
+bool encode_pdo(const PdoLayout& layout, const std::uint64_t* values, std::uint32_t cob_id, hal::CanFrame& out);
+bool decode_pdo(const PdoLayout& layout, const hal::CanFrame& frame, std::uint64_t* values);
+
 /// Raw values, one per mapping entry (the low `bits` bits are used; dummy entries ignored on encode).
 bool encode_pdo(const PdoMapping& mapping, const std::uint64_t* values, std::uint32_t cob_id, hal::CanFrame& out);
 /// False when the mapping is invalid or the frame is shorter than the mapping (CiA 301: a PDO with

@@ -88,3 +88,59 @@ TEST(OdTable, an_empty_table_finds_nothing) {
   CHECK_TRUE(od.find(0x1000, 0) == nullptr);
   UNSIGNED_LONGS_EQUAL(0, od.get(0x1000, 0));
 }
+
+namespace {
+
+/// Vetoes odd values at one object and counts what it saw (write and write_entry must call it alike).
+struct OddVeto final : OdWriteHook {
+  int before = 0, after = 0;
+  SdoAbortCode before_write(const OdTable&, const OdEntry& e, std::uint32_t value) override {
+    ++before;
+    return e.index == 0x6040 && (value & 1u) != 0 ? sdo_abort::kValueRange : sdo_abort::kNone;
+  }
+  void after_write(OdTable&, const OdEntry&) override { ++after; }
+};
+
+}  // namespace
+
+TEST(OdTable, write_entry_gives_the_result_and_the_value_of_write_for_every_access_size_and_hook_veto) {
+  // two tables of the same entries with sizes 1..4 and every access; each write by key on one and by entry on the
+  // other: the same abort code, the same stored value, the same hook calls
+  std::vector<OdEntry> a;
+  const OdAccess access[] = {OdAccess::kReadOnly, OdAccess::kWriteOnly, OdAccess::kReadWrite};
+  std::uint16_t index = 0x6040;
+  for (std::uint8_t size = 1; size <= 4; ++size)
+    for (OdAccess acc : access) a.push_back({index++, 0, size, acc, true, 0});
+  a[0].access = OdAccess::kReadWrite;  // 0x6040: the vetoed object
+  std::vector<OdEntry> b = a;
+  OdTable ta(a.data(), a.size()), tb(b.data(), b.size());
+  OddVeto ha, hb;
+  ta.set_hook(&ha);
+  tb.set_hook(&hb);
+  std::uint32_t v = 0x9E3779B9u;
+  for (int trial = 0; trial < 2000; ++trial) {
+    v = v * 1664525u + 1013904223u;
+    const std::size_t i = (v >> 8) % a.size();
+    const auto size = static_cast<std::uint8_t>((v >> 4) % 6);  // 0 (unstated), 1..4, and 5 (too long for any)
+    const SdoAbortCode ra = ta.write(a[i].index, a[i].sub, v, size);
+    const SdoAbortCode rb = tb.write_entry(*tb.find(b[i].index, b[i].sub), v, size);
+    UNSIGNED_LONGS_EQUAL(ra, rb);
+    UNSIGNED_LONGS_EQUAL(a[i].value, b[i].value);
+  }
+  CHECK_EQUAL(ha.before, hb.before);
+  CHECK_EQUAL(ha.after, hb.after);
+  CHECK(ha.after > 100);
+  CHECK(ha.before > ha.after);  // the veto was exercised
+}
+
+TEST(OdTable, assign_cuts_the_value_to_the_entry_size_as_set_does) {
+  for (std::uint8_t size = 1; size <= 4; ++size) {
+    OdEntry e{0x2000, 1, size, OdAccess::kReadWrite, false, 0};
+    OdEntry f = e;
+    OdTable t(&f, 1);
+    OdTable::assign(e, 0xA5C3F00Du);
+    CHECK_TRUE(t.set(0x2000, 1, 0xA5C3F00Du));
+    UNSIGNED_LONGS_EQUAL(f.value, e.value);
+    UNSIGNED_LONGS_EQUAL(size == 4 ? 0xA5C3F00Du : 0xA5C3F00Du & ((1u << (8 * size)) - 1u), e.value);
+  }
+}

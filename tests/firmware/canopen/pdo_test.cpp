@@ -158,3 +158,99 @@ TEST(Pdo, ConfigGuardEnforcesDisableBeforeRemap) {
   CHECK_EQUAL(1, m.count);
   CHECK((m.entries[0] == PdoMapEntry{0x6064, 0, 32}));
 }
+
+namespace {
+
+/// The CiA 301 packing bit by bit (entry k's bit j at payload bit offset_k + j, byte i = payload bits 8i..8i+7),
+/// and the validity rules, written out independently of the codec.
+struct ReferencePdo {
+  bool valid = false;
+  int bits = 0;
+  std::uint8_t bytes[8] = {};
+};
+
+ReferencePdo reference_encode(const PdoMapping& m, const std::uint64_t* values) {
+  ReferencePdo r;
+  if (m.count > kMaxPdoEntries) return r;
+  int offset = 0;
+  for (int k = 0; k < m.count; ++k) {
+    const PdoMapEntry& e = m.entries[k];
+    const std::uint8_t dummy_len = e.index == 2 || e.index == 5 ? 8 : e.index == 3 || e.index == 6 ? 16
+                                   : e.index == 4 || e.index == 7 ? 32 : 0;
+    if (e.bits == 0 || e.bits > 64) return r;
+    if (dummy_len != 0 && (e.sub != 0 || e.bits != dummy_len)) return r;
+    for (int j = 0; j < e.bits; ++j) {
+      const int at = offset + j;
+      if (at >= 64) return r;
+      const bool bit = dummy_len == 0 && ((values[k] >> j) & 1u) != 0;
+      if (bit) r.bytes[at / 8] = static_cast<std::uint8_t>(r.bytes[at / 8] | (1u << (at % 8)));
+    }
+    offset += e.bits;
+  }
+  r.valid = true;
+  r.bits = offset;
+  return r;
+}
+
+std::uint64_t next(std::uint64_t& s) {  // splitmix64
+  std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+TEST(Pdo, LayoutCodecMatchesTheBitwisePackingOnRandomMappings) {
+  // random mappings of 0..9 entries (valid and not: zero or oversized lengths, bad dummies, > 64 bits), random
+  // values: the layout and the mapping codec give the reference's frame, and decode returns each entry's bits
+  std::uint64_t seed = 7;
+  int valid_seen = 0, invalid_seen = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    PdoMapping m;
+    m.count = static_cast<std::uint8_t>(next(seed) % 10);
+    std::uint64_t values[kMaxPdoEntries] = {};
+    for (int k = 0; k < kMaxPdoEntries; ++k) {
+      const std::uint64_t r = next(seed);
+      const std::uint16_t index = r % 4 == 0 ? static_cast<std::uint16_t>(2 + (r >> 8) % 6) : 0x6000;
+      const std::uint8_t lengths[] = {1, 3, 8, 8, 16, 16, 32, 32, 7, 12, 64, 0, 65};
+      const std::uint8_t bits = r % 4 == 0 && (r >> 16) % 8 != 0
+                                    ? dummy_bits(index)
+                                    : lengths[(r >> 20) % (sizeof lengths)];
+      m.entries[k] = {index, static_cast<std::uint8_t>(r % 4 == 0 && (r >> 24) % 8 == 0 ? 1 : 0), bits};
+      values[k] = next(seed);
+    }
+    const ReferencePdo ref = reference_encode(m, values);
+    const PdoLayout layout = pdo_layout(m);
+    CHECK_EQUAL(ref.valid, layout.valid);
+    CHECK_EQUAL(ref.valid, m.valid());
+    CanFrame a, b;
+    CHECK_EQUAL(ref.valid, encode_pdo(layout, values, 0x181, a));
+    CHECK_EQUAL(ref.valid, encode_pdo(m, values, 0x181, b));
+    if (!ref.valid) {
+      ++invalid_seen;
+      continue;
+    }
+    ++valid_seen;
+    const int dlc = (ref.bits + 7) / 8;
+    CHECK_EQUAL(dlc, a.dlc);
+    MEMCMP_EQUAL(ref.bytes, a.data, 8);
+    CHECK_EQUAL(dlc, b.dlc);
+    MEMCMP_EQUAL(ref.bytes, b.data, 8);
+    std::uint64_t back[kMaxPdoEntries] = {};
+    CHECK_TRUE(decode_pdo(layout, a, back));
+    for (int k = 0; k < m.count; ++k) {
+      const PdoMapEntry& e = m.entries[k];
+      const std::uint64_t mask = e.bits >= 64 ? ~0ull : (1ull << e.bits) - 1ull;
+      CHECK_EQUAL(e.is_dummy() ? 0u : values[k] & mask, back[k]);
+    }
+    if (dlc > 0) {  // a frame shorter than the mapping is refused
+      CanFrame shorter = a;
+      shorter.dlc = static_cast<std::uint8_t>(dlc - 1);
+      CHECK_FALSE(decode_pdo(layout, shorter, back));
+      CHECK_FALSE(decode_pdo(m, shorter, back));
+    }
+  }
+  CHECK(valid_seen > 2000);
+  CHECK(invalid_seen > 2000);
+}

@@ -37,45 +37,63 @@ ReferencePath::ReferencePath(const trajectory::AnyTrajectory<double>& traj, doub
     const double t = t0_s + (t1_s - t0_s) * static_cast<double>(i) / static_cast<double>(n);
     points_.push_back(traj.sample(t).p.head<2>());
   }
-  for (std::size_t s = 0; s + 1 < points_.size(); s += kChunk) {
-    const std::size_t e = std::min(points_.size() - 1, s + kChunk);
+  std::vector<Box> level;
+  for (std::size_t s = 0; s + 1 < points_.size(); s += kFan) {
+    const std::size_t e = std::min(points_.size() - 1, s + kFan);
     Box b{points_[s].x(), points_[s].y(), points_[s].x(), points_[s].y()};
-    for (std::size_t i = s; i <= e; ++i) {
-      b.x0 = std::min(b.x0, points_[i].x());
-      b.y0 = std::min(b.y0, points_[i].y());
-      b.x1 = std::max(b.x1, points_[i].x());
-      b.y1 = std::max(b.y1, points_[i].y());
+    for (std::size_t i = s; i <= e; ++i) b.add(Box{points_[i].x(), points_[i].y(), points_[i].x(), points_[i].y()});
+    level.push_back(b);
+  }
+  levels_.push_back(level);
+  while (levels_.back().size() > kFan) {
+    const std::vector<Box>& below = levels_.back();
+    std::vector<Box> up;
+    for (std::size_t g = 0; g < below.size(); g += kFan) {
+      Box b = below[g];
+      for (std::size_t c = g + 1; c < std::min(below.size(), g + kFan); ++c) b.add(below[c]);
+      up.push_back(b);
     }
-    boxes_.push_back(b);
+    levels_.push_back(std::move(up));
   }
-  for (std::size_t g = 0; g < boxes_.size(); g += kGroup) {
-    Box b = boxes_[g];
-    for (std::size_t c = g + 1; c < std::min(boxes_.size(), g + kGroup); ++c) b.add(boxes_[c]);
-    groups_.push_back(b);
+}
+
+void ReferencePath::scan(std::size_t s0, std::size_t s1, const Eigen::Vector2d& z, double& best,
+                         std::size_t& best_segment) const {
+  for (std::size_t i = s0; i < s1; ++i) {
+    const double d = segment_distance_sq(z, points_[i], points_[i + 1]);
+    if (d < best) {
+      best = d;
+      best_segment = i;
+    }
   }
+}
+
+void ReferencePath::descend(int level, std::size_t i, const Eigen::Vector2d& z, double& best,
+                            std::size_t& best_segment) const {
+  if (level < 0) {
+    scan(i * kFan, std::min(points_.size() - 1, (i + 1) * kFan), z, best, best_segment);
+    return;
+  }
+  const std::vector<Box>& boxes = levels_[static_cast<std::size_t>(level)];
+  for (std::size_t c = i * kFan; c < std::min(boxes.size(), (i + 1) * kFan); ++c)
+    if (boxes[c].distance_sq(z) < best) descend(level - 1, c, z, best, best_segment);
 }
 
 double ReferencePath::distance(const Eigen::Vector2d& z) const {
   if (points_.size() < 2) return points_.empty() ? 0.0 : (points_[0] - z).norm();
+  // The previous answer's neighbourhood first: a tight bound, so that the boxes prune nearly everything. A box no
+  // nearer than the best segment so far cannot hold a nearer one, so the minimum over the segments scanned is the
+  // minimum over all of them, whatever the order.
+  const std::size_t segments = points_.size() - 1;
   double best = std::numeric_limits<double>::infinity();
-  auto scan = [&](std::size_t c) {
-    const std::size_t s = c * kChunk, e = std::min(points_.size() - 1, s + kChunk);
-    for (std::size_t i = s; i < e; ++i) best = std::min(best, segment_distance_sq(z, points_[i], points_[i + 1]));
-  };
-  scan(last_chunk_);  // the previous answer's chunk first: a good bound for the rest
-  std::size_t best_chunk = last_chunk_;
-  // a box (or a group of boxes) no nearer than the best so far cannot hold a nearer segment: the minimum over
-  // the segments scanned is the minimum over all of them
-  for (std::size_t g = 0; g < groups_.size(); ++g) {
-    if (groups_[g].distance_sq(z) >= best) continue;
-    for (std::size_t c = g * kGroup; c < std::min(boxes_.size(), (g + 1) * kGroup); ++c) {
-      if (c == last_chunk_ || boxes_[c].distance_sq(z) >= best) continue;
-      const double before = best;
-      scan(c);
-      if (best < before) best_chunk = c;
-    }
-  }
-  last_chunk_ = best_chunk;
+  std::size_t best_segment = last_segment_;
+  const std::size_t lo = last_segment_ >= kFan / 2 ? last_segment_ - kFan / 2 : 0;
+  scan(lo, std::min(segments, last_segment_ + kFan / 2 + 1), z, best, best_segment);
+  const int top = static_cast<int>(levels_.size()) - 1;
+  const std::vector<Box>& roots = levels_.back();
+  for (std::size_t c = 0; c < roots.size(); ++c)
+    if (roots[c].distance_sq(z) < best) descend(top - 1, c, z, best, best_segment);
+  last_segment_ = best_segment;
   return std::sqrt(best);
 }
 

@@ -24,17 +24,22 @@ class ReferencePath {
   std::size_t points() const { return points_.size(); }
 
  private:
-  static constexpr std::size_t kChunk = 32;  ///< segments per bounding box
-  static constexpr std::size_t kGroup = 8;   ///< boxes per bounding box of the second level
+  static constexpr std::size_t kFan = 8;  ///< segments per box of level 0, boxes per box of the next level
   struct Box {
     double x0, y0, x1, y1;
     void add(const Box& b);
     double distance_sq(const Eigen::Vector2d& z) const;  ///< 0 inside
   };
+  /// Scans the segments (level < 0) or the children of box i of level (nearest first is not needed: a child no
+  /// nearer than the best so far is skipped).
+  void descend(int level, std::size_t i, const Eigen::Vector2d& z, double& best, std::size_t& best_segment) const;
+  void scan(std::size_t s0, std::size_t s1, const Eigen::Vector2d& z, double& best, std::size_t& best_segment) const;
+
   std::vector<Eigen::Vector2d> points_;
-  std::vector<Box> boxes_;   ///< of segments [i kChunk, (i + 1) kChunk]
-  std::vector<Box> groups_;  ///< of boxes [i kGroup, (i + 1) kGroup]
-  mutable std::size_t last_chunk_ = 0;
+  /// levels_[0][i] bounds segments [i kFan, (i + 1) kFan], levels_[l][i] bounds boxes [i kFan, (i + 1) kFan] of
+  /// level l - 1; the last level has at most kFan boxes.
+  std::vector<std::vector<Box>> levels_;
+  mutable std::size_t last_segment_ = 0;  ///< the previous answer's segment
 };
 
 }  // namespace skid::sim

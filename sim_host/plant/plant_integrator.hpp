@@ -21,7 +21,7 @@ inline constexpr const char* kPlantIntegratorNames[] = {"rk4", "dopri5"};
 struct AdaptiveTolerance {
   double rel_tol = 1e-8;
   /// X [m], Y [m], theta [rad], vx [m/s], vy [m/s], omega [rad/s]
-  std::array<double, 6> abs_tol{1e-9, 1e-9, 1e-9, 1e-8, 1e-8, 1e-8};
+  std::array<double, 6> abs_tol{1e-9, 1e-9, 1e-9, 1e-7, 1e-7, 1e-7};
 };
 
 /// Counters of the adaptive integrator (all zero with rk4).

@@ -9,11 +9,11 @@
 // (|vx| < 1/beta = 1 cm/s) where the step control has to cope with a large Jacobian (C beta ~ 98 1/s).
 // X is checked against Simpson quadrature of the closed-form vx (4000 intervals).
 //
-// Bounds: a step is accepted when its local error is below abs_tol + rel_tol |x| (1e-8 m/s + 1e-8 |vx| for vx,
+// Bounds: a step is accepted when its local error is below abs_tol + rel_tol |x| (1e-7 m/s + 1e-8 |vx| for vx,
 // 1e-9 m + 1e-8 |X| for X, X < 1.2 m here); the 750 periods take one step each (a step never spans a period
-// boundary), so the global error is at most the sum of the local bounds, 750 * 2.5e-8 = 1.9e-5 m/s for vx and
-// 750 * 1.3e-8 = 1e-5 m for X. The tests assert a tenth of that, 1e-6 (measured: 1.3e-9 m/s and 1.6e-9 m
-// accelerating from rest, 1.1e-10 m/s coasting).
+// boundary), so the global error is at most the sum of the local bounds, 750 * 1.15e-7 = 8.6e-5 m/s for vx and
+// 750 * 1.3e-8 = 1e-5 m for X. The tests assert 1e-6 (measured: 1.3e-9 m/s and 1.6e-9 m accelerating from rest,
+// 1.1e-10 m/s coasting; the same with the speeds' former tolerance of 1e-8 m/s).
 #include <cmath>
 
 #include "plant/robot_plant.hpp"

@@ -66,11 +66,6 @@ void CanopenSlave::reset_dictionary() {
   od_ = canopen::OdTable(entries_.data(), entries_.size());
   ++generation_;
   od_.set_hook(&hook_);
-  sync_window_ = od_.find(od::kSynchronousWindowLength, 0);
-  consumer_entry_ = od_.find(od::kConsumerHeartbeatTime, 1);
-  sync_overflow_ = od_.find(od::kSyncCounterOverflow, 0);
-  for (int i = 0; i < kPdos; ++i)
-    rpdo_timer_[i] = od_.find(static_cast<std::uint16_t>(od::kRpdoComm + i), od::kPdoEventTimerSub);
   for (int i = 0; i < kPdos; ++i) {
     tpdo_[i].valid = rpdo_[i].valid = false;
     rpdo_armed_[i] = rpdo_expired_[i] = false;
@@ -140,10 +135,10 @@ bool CanopenSlave::decode_rpdo(const Pdo& pdo, const hal::CanFrame& frame) {
   return true;
 }
 
-std::uint8_t CanopenSlave::consumer_node() const { return static_cast<std::uint8_t>(value_of(consumer_entry_) >> 16); }
+std::uint8_t CanopenSlave::consumer_node() const { return static_cast<std::uint8_t>(get(consumer_entry_) >> 16); }
 
 std::uint16_t CanopenSlave::consumer_time_ms() const {
-  return static_cast<std::uint16_t>(value_of(consumer_entry_) & 0xFFFFu);
+  return static_cast<std::uint16_t>(get(consumer_entry_) & 0xFFFFu);
 }
 
 void CanopenSlave::send_emcy(std::uint16_t code, canopen::FrameSink& sink) {
@@ -189,7 +184,7 @@ bool CanopenSlave::on_frame(const hal::CanFrame& frame, canopen::FrameSink& sink
     rpdo_armed_[i] = true;
     rpdo_expired_[i] = false;
     rpdo_last_us_[i] = now_us_;
-    const std::uint32_t window_us = value_of(sync_window_);
+    const std::uint32_t window_us = get(sync_window_);
     if (canopen::is_synchronous(rpdo_[i].comm.transmission_type) && window_us != 0 && synced_ &&
         now_us_ - last_sync_us_ > window_us) {
       ++late_sync_rpdos_;  // outside the SYNC window: discarded (CiA 301)
@@ -205,7 +200,7 @@ bool CanopenSlave::on_frame(const hal::CanFrame& frame, canopen::FrameSink& sink
 
 bool CanopenSlave::accept_sync(const canopen::SyncMessage& sync, canopen::FrameSink& sink) {
   if (nmt_ == NmtState::kBootUp) return false;
-  const bool counter_expected = value_of(sync_overflow_) > 1;
+  const bool counter_expected = get(sync_overflow_) > 1;
   if (sync.has_counter != counter_expected) {
     if (!sync_length_error_) send_emcy(emcy_code::kSyncLength, sink);
     sync_length_error_ = true;
@@ -242,7 +237,7 @@ void CanopenSlave::process_timers(std::uint64_t now_us, canopen::FrameSink& sink
   }
   if (nmt_ != NmtState::kOperational) return;  // RPDOs are processed in operational only
   for (int i = 0; i < kPdos; ++i) {
-    const std::uint64_t timer_us = std::uint64_t{value_of(rpdo_timer_[i])} * 1000u;
+    const std::uint64_t timer_us = std::uint64_t{get(rpdo_timer_[i])} * 1000u;
     if (!rpdo_[i].valid || !rpdo_armed_[i] || rpdo_expired_[i] || timer_us == 0) continue;
     if (now_us_ - rpdo_last_us_[i] <= timer_us) continue;
     rpdo_expired_[i] = true;

@@ -29,6 +29,7 @@
 #include "canopen/301/sdo_server.hpp"
 #include "canopen/301/sync.hpp"
 #include "canopen/frame_sink.hpp"
+#include "canopen/robot_bus_layout.hpp"
 
 namespace skid::emu {
 
@@ -164,12 +165,13 @@ class CanopenSlave {
   std::vector<canopen::OdEntry> entries_;
   canopen::OdTable od_{nullptr, 0};
   std::uint32_t generation_ = 0;  ///< counts the resets of the dictionary (Object's entries belong to one)
-  // the communication objects the node reads on every frame, SYNC and timer check (bound at every reset;
-  // nullptr when the dictionary lacks one: read as 0, as OdTable::get does)
-  const canopen::OdEntry* sync_window_ = nullptr;    ///< 0x1007
-  const canopen::OdEntry* consumer_entry_ = nullptr;  ///< 0x1016 sub 1
-  const canopen::OdEntry* sync_overflow_ = nullptr;   ///< 0x1019
-  const canopen::OdEntry* rpdo_timer_[kPdos] = {};    ///< 0x1400+n sub 5
+  // the communication objects the node reads on every frame, SYNC and timer check
+  Object sync_window_{canopen::od::kSynchronousWindowLength, 0};
+  Object consumer_entry_{canopen::od::kConsumerHeartbeatTime, 1};
+  Object sync_overflow_{canopen::od::kSyncCounterOverflow, 0};
+  static_assert(kPdos == 2, "one event-timer object per RPDO below");
+  Object rpdo_timer_[kPdos] = {{canopen::od::kRpdoComm, canopen::od::kPdoEventTimerSub},
+                               {canopen::od::kRpdoComm + 1, canopen::od::kPdoEventTimerSub}};
   Hook hook_{*this};
   canopen::SdoServer server_;
   canopen::NmtState nmt_ = canopen::NmtState::kBootUp;

@@ -48,8 +48,7 @@ int RobotBusLayout::wheel_of_node(std::uint8_t node) const {
 namespace {
 constexpr PdoMapping make(std::initializer_list<PdoMapEntry> entries) {
   PdoMapping m;
-  for (const PdoMapEntry& e : entries)
-    if (m.count < kMaxPdoEntries) m.entries[m.count++] = e;
+  for (const PdoMapEntry& e : entries) m.add(e);
   return m;
 }
 

@@ -12,11 +12,7 @@ FaultInjector::FaultInjector(const sim::FaultSchedule& schedule, std::uint32_t p
       period_s_(static_cast<double>(period_us) * 1e-6),
       sync_cob_id_(sync_cob_id),
       out_(out),
-      rng_(schedule.seed),
-      frame_faults_(schedule.heartbeat_kill_count + schedule.silence_count + schedule.drop_count +
-                        schedule.delay_count + schedule.corrupt_count + schedule.duplicate_count +
-                        schedule.reorder_count >
-                    0) {}
+      rng_(schedule.seed) {}
 
 bool FaultInjector::draw(double probability) {
   if (probability >= 1.0) return true;
@@ -79,7 +75,7 @@ bool FaultInjector::emit(const hal::CanFrame& frame, std::uint64_t tx_deadline_u
 }
 
 bool FaultInjector::send(const hal::CanFrame& frame, std::uint64_t tx_deadline_us) {
-  if (!started_ || !frame_faults_) return out_.send(frame, tx_deadline_us);
+  if (!started_ || !s_.frame_faults()) return out_.send(frame, tx_deadline_us);
   const std::uint32_t id = frame.identifier();
   const double t = t_s();
   for (int i = 0; i < s_.heartbeat_kill_count; ++i) {

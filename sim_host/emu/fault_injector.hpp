@@ -77,9 +77,6 @@ class FaultInjector final : public canopen::FrameSink {
   std::uint32_t sync_cob_id_;
   canopen::FrameSink& out_;
   std::mt19937 rng_;
-  /// Whether the schedule has any entry that acts on the robot's frames (heartbeat kill, silence, drop, delay,
-  /// corrupt, duplicate, reorder); without one send() passes every frame straight on.
-  bool frame_faults_;
   bool started_ = false;
   std::uint64_t sync0_ = 0;  ///< the robot's SYNC count at its cycle 0
   std::uint64_t k_ = 0;

@@ -85,6 +85,13 @@ struct FaultSchedule {
                silence_count + localization_nan_count >
            0;
   }
+  /// Whether an entry acts on the robot's own frames as they go out (heartbeat kill, silence, drop, delay, corrupt,
+  /// duplicate, reorder): the fault injector passes every frame straight on without one.
+  bool frame_faults() const {
+    return heartbeat_kill_count + silence_count + drop_count + delay_count + corrupt_count + duplicate_count +
+               reorder_count >
+           0;
+  }
   static constexpr const config::ParamTable& params();
   /// The table's ranges, then: whole wheels, nodes, error codes, COB-IDs and frame counts; t0 <= t1.
   config::ConfigError check() const;

@@ -4,12 +4,6 @@
 
 namespace skid::canopen {
 
-bool PdoMapping::add(PdoMapEntry e) {
-  if (count >= kMaxPdoEntries) return false;
-  entries[count++] = e;
-  return true;
-}
-
 int PdoMapping::total_bits() const {
   int bits = 0;
   for (int i = 0; i < count && i < kMaxPdoEntries; ++i) bits += entries[i].bits;

@@ -56,7 +56,11 @@ struct PdoMapping {
   std::uint8_t count = 0;
   PdoMapEntry entries[kMaxPdoEntries] = {};
 
-  bool add(PdoMapEntry e);
+  constexpr bool add(PdoMapEntry e) {
+    if (count >= kMaxPdoEntries) return false;
+    entries[count++] = e;
+    return true;
+  }
   int total_bits() const;
   /// Bytes on the wire: ceil(total_bits / 8).
   std::uint8_t dlc() const { return static_cast<std::uint8_t>((total_bits() + 7) / 8); }

@@ -89,10 +89,7 @@ double ReferencePath::distance(const Eigen::Vector2d& z) const {
   std::size_t best_segment = last_segment_;
   const std::size_t lo = last_segment_ >= kFan / 2 ? last_segment_ - kFan / 2 : 0;
   scan(lo, std::min(segments, last_segment_ + kFan / 2 + 1), z, best, best_segment);
-  const int top = static_cast<int>(levels_.size()) - 1;
-  const std::vector<Box>& roots = levels_.back();
-  for (std::size_t c = 0; c < roots.size(); ++c)
-    if (roots[c].distance_sq(z) < best) descend(top - 1, c, z, best, best_segment);
+  descend(static_cast<int>(levels_.size()) - 1, 0, z, best, best_segment);  // the roots: at most kFan boxes
   last_segment_ = best_segment;
   return std::sqrt(best);
 }

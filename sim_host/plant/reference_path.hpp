@@ -30,8 +30,8 @@ class ReferencePath {
     void add(const Box& b);
     double distance_sq(const Eigen::Vector2d& z) const;  ///< 0 inside
   };
-  /// Scans the segments (level < 0) or the children of box i of level (nearest first is not needed: a child no
-  /// nearer than the best so far is skipped).
+  /// The nearest segment under node i of level + 1 (level -1: the segments of leaf i; the top level's boxes are
+  /// the children of node 0), skipping every box no nearer than the best so far.
   void descend(int level, std::size_t i, const Eigen::Vector2d& z, double& best, std::size_t& best_segment) const;
   void scan(std::size_t s0, std::size_t s1, const Eigen::Vector2d& z, double& best, std::size_t& best_segment) const;
 

@@ -53,6 +53,7 @@
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
 #include "control/controller_model.hpp"
+#include "control/friction_adaptation.hpp"
 #include "control/tracking_controller.hpp"
 #include "math/rotation.hpp"
 #include "math/scalar_math.hpp"
@@ -182,22 +183,6 @@ BacksteppingKinematics<S> backstepping_kinematics(const model::VehicleParams<S>&
   return k;
 }
 
-/// Per-coefficient friction regressors of (5)-(7) at one slip state:
-/// R_x = fr phi_x, F_y = mu phi_y, M_r = mu phi_Mmu + fr phi_Mf.
-template <class S>
-struct FrictionRegressorSplit {
-  S phi_x, phi_y, phi_Mmu, phi_Mf;
-};
-
-template <class S>
-FrictionRegressorSplit<S> split_friction_regressors(const model::VehicleParams<S>& vp,
-                                                    const model::FrictionRegressors<S>& t) {
-  // (5)-(7) are linear in (mu, fr): evaluate them at unit coefficients.
-  const model::DissipativeForces<S> f_mu = model::dissipative_forces(vp, t, S(1), S(0));
-  const model::DissipativeForces<S> f_fr = model::dissipative_forces(vp, t, S(0), S(1));
-  return {f_fr.Rx_n, f_mu.Fy_n, f_mu.Mr_nm, f_fr.Mr_nm};
-}
-
 template <class S>
 class BacksteppingController final : public TrackingController<S> {
  public:
@@ -292,13 +277,6 @@ class BacksteppingController final : public TrackingController<S> {
     xc[kBacksteppingMuHat] = model_.estimates.mu;
     project(xc);
     return xc;
-  }
-
-  /// Continuous-time projection: on (or beyond) a face of the box the component of the rate that
-  /// points outwards is removed.
-  static S project_rate(S value, S rate, S lo, S hi) {
-    if ((value >= hi && rate > S(0)) || (value <= lo && rate < S(0))) return S(0);
-    return rate;
   }
 
  private:

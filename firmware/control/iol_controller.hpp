@@ -19,6 +19,20 @@
 // on its heading part (L = correction_limit_radps), so that |v_d - R*^T p_r_dot| stays bounded by the limits
 // whatever the error; v_d_dot is the exact derivative of the limited expression. In paper mode, and with the
 // motor limits off, the law is (15) as published.
+//
+// Friction adaptation (an extension; the paper's closing section lists on-line adaptation as future work). With
+// gamma_fr = gamma_mu = 0 (the default) the law uses the model's constant estimates, as published, and has no
+// state. With either gain positive the controller state is x_c = (fr_hat, mu_hat), starting at the estimates, and
+// (25) uses them. (5)-(7) are linear in (f_r, mu), so (21) reads e_dot = f_0 - Phi theta + G u with
+// theta = (f_r, mu) and the regressor
+//   Phi = [phi_x / m, 0; phi_Mf / J, phi_Mmu / J; 0, phi_y / m]      (rows e1, e2, e3; control/friction_adaptation.hpp).
+// u of (25) with theta_hat turns (26) into y_dot = -K0 y + K Phi (theta_hat - theta), and the gradient law
+//   theta_hat_dot = -Gamma Phi^T K^T y,   Gamma = diag(gamma_fr, gamma_mu),
+// gives V = y^T y / 2 + theta_tilde^T Gamma^-1 theta_tilde / 2 the rate V_dot = -y^T K0 y <= 0 on the model (the
+// internal dynamics eta stay as the paper's argument leaves them). theta_hat is projected onto
+// [fr_min, fr_max] x [mu_min, mu_max] (the true coefficients must lie inside), and the adaptation freezes while
+// the previous step's allocation limited u (act.saturated(): y then reflects the drives' shortfall, not friction),
+// as in the substitute law. docs/iol-adaptation.md has the derivation and the measured effect.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +40,7 @@
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
 #include "control/controller_model.hpp"
+#include "control/friction_adaptation.hpp"
 #include "control/tracking_controller.hpp"
 #include "math/rotation.hpp"
 #include "model/friction.hpp"
@@ -52,18 +67,34 @@ struct IolGains {
   /// largest position correction |Kp p~|_xy [m/s] and heading correction |Kp p~|_theta [rad/s] of (15).
   S correction_limit_mps = S(1);
   S correction_limit_radps = S(1);
+  /// Friction adaptation (the file comment): gains of fr_hat and mu_hat (0 and 0: the constant estimates, no
+  /// state) and the box they are projected onto.
+  S gamma_fr = S(0);
+  S gamma_mu = S(0);
+  S fr_min = S(0.005);
+  S fr_max = S(1);
+  S mu_min = S(0.05);
+  S mu_max = S(3);
+
+  bool adaptive() const { return gamma_fr > S(0) || gamma_mu > S(0); }
 
   /// The file keys (controllers.iol.*), units and ranges.
   static constexpr const config::ParamTable& params();
-  /// The table's ranges; Kp and K0 symmetric positive definite, alpha1 + alpha2 > 0.
+  /// The table's ranges; Kp and K0 symmetric positive definite, alpha1 + alpha2 > 0, fr_max > fr_min,
+  /// mu_max > mu_min.
   config::ConfigError check() const;
 
   template <class T>
   IolGains<T> cast() const {
     return {Kp.template cast<T>(), K0.template cast<T>(), T(k11), T(k12), T(k22), T(alpha1), T(alpha2), T(det_min),
-            kinematics, T(correction_limit_mps), T(correction_limit_radps)};
+            kinematics, T(correction_limit_mps), T(correction_limit_radps), T(gamma_fr), T(gamma_mu), T(fr_min),
+            T(fr_max), T(mu_min), T(mu_max)};
   }
 };
+
+/// Entries of x_c while the IOL adapts.
+inline constexpr int kIolFrHat = 0;
+inline constexpr int kIolMuHat = 1;
 
 template <class S>
 bool is_symmetric_positive_definite(const Eigen::Matrix<S, 2, 2>& m) {
@@ -105,6 +136,14 @@ inline constexpr config::Param kIolParams[] = {
     config::number<&IolGains<S>::correction_limit_radps>(
         "correction_limit_radps", "rad/s", "[1e-3, 100]",
         "firmware mode with motor limits: smooth bound on the heading correction of (15)"),
+    config::number<&IolGains<S>::gamma_fr>("gamma_fr", "", "[0, 1e3]",
+                                           "adaptation gain of fr_hat (0 with gamma_mu 0: constant estimates)"),
+    config::number<&IolGains<S>::gamma_mu>("gamma_mu", "", "[0, 1e3]",
+                                           "adaptation gain of mu_hat (0 with gamma_fr 0: constant estimates)"),
+    config::number<&IolGains<S>::fr_min>("fr_min", "", "[0, 10]", "lower bound of the projection box of fr_hat"),
+    config::number<&IolGains<S>::fr_max>("fr_max", "", "(0, 10]", "upper bound of fr_hat").with_rule("> fr_min"),
+    config::number<&IolGains<S>::mu_min>("mu_min", "", "(0, 10]", "lower bound of mu_hat"),
+    config::number<&IolGains<S>::mu_max>("mu_max", "", "(0, 10]", "upper bound of mu_hat").with_rule("> mu_min"),
 };
 
 template <class S>
@@ -121,6 +160,8 @@ config::ConfigError IolGains<S>::check() const {
   if (!is_symmetric_positive_definite(Kp)) return config::rule_violation(params(), "Kp");
   if (!is_symmetric_positive_definite(K0)) return config::rule_violation(params(), "K0");
   if (!(alpha1 + alpha2 > S(0))) return config::rule_violation(params(), "alpha1");
+  if (!(fr_max > fr_min)) return config::rule_violation(params(), "fr_max");
+  if (!(mu_max > mu_min)) return config::rule_violation(params(), "mu_max");
   return {};
 }
 
@@ -228,7 +269,8 @@ class IolController final : public TrackingController<S> {
   IolController(const ControllerModel<S>& model, const IolGains<S>& gains) : model_(model), gains_(gains) {}
 
   ControllerKind kind() const override { return ControllerKind::kIol; }
-  int state_dim() const override { return 0; }
+  /// 0, or 2 while adapting: (fr_hat, mu_hat).
+  int state_dim() const override { return gains_.adaptive() ? 2 : 0; }
 
   const IolGains<S>& gains() const { return gains_; }
   const ControllerModel<S>& model() const { return model_; }
@@ -238,10 +280,10 @@ class IolController final : public TrackingController<S> {
     return evaluate_actuated(ref, x, xc, xc_dot, Actuation<S>{});
   }
 
-  /// (15), (20)-(25); while act.bounded the outer loop's correction is limited (the file comment). The IOL has
-  /// no state to condition.
+  /// (15), (20)-(25); while act.bounded the outer loop's correction is limited, and while adapting the friction
+  /// estimates are x_c's (the file comment). The IOL has no state to condition.
   ControlOutput<S> evaluate_actuated(const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
-                                     const State& /*xc*/, State* xc_dot, const Actuation<S>& act) const override {
+                                     const State& xc, State* xc_dot, const Actuation<S>& act) const override {
     using model::kOmega;
     using model::kVx;
     using model::kVy;
@@ -259,8 +301,13 @@ class IolController final : public TrackingController<S> {
 
     const math::Vec3<S> e(vx - vxd, w - wd, vy - vyd);  // eq. (16), ordered (e1, e2, e3)
 
-    // Friction with the controller's estimates, eqs. (5)-(7).
-    const model::DissipativeForces<S> fr = model::dissipative_forces(vp, model_.estimates, vx, vy, w);
+    // Friction with the controller's estimates, eqs. (5)-(7): the model's, or the adapted ones.
+    const bool adapt = gains_.adaptive();
+    const S fr_hat = adapt ? xc[kIolFrHat] : model_.estimates.fr;
+    const S mu_hat = adapt ? xc[kIolMuHat] : model_.estimates.mu;
+    const model::FrictionRegressors<S> tanh_terms =
+        model::friction_regressors(model::wheel_slip(vp, vx, vy, w), model_.estimates.beta);  // (3)
+    const model::DissipativeForces<S> fr = model::dissipative_forces(vp, tanh_terms, mu_hat, fr_hat);
 
     // f(t, e) of (21), written with e + v_d = v.
     const math::Vec3<S> f(vy * w - fr.Rx_n / m - vxd_dot,
@@ -296,8 +343,39 @@ class IolController final : public TrackingController<S> {
     if (!math::isfinite(out.u[0]) || !math::isfinite(out.u[1])) {
       out.u.setZero();
       out.status = ControlStatus::kNonFinite;
+      return out;
+    }
+    if (adapt && xc_dot != nullptr && !act.saturated()) {
+      // theta_hat_dot = -Gamma Phi^T K^T y (the file comment), projected; frozen while the drives limited u.
+      const FrictionRegressorSplit<S> phi = split_friction_regressors(vp, tanh_terms);
+      const math::Vec3<S> Kty = K.transpose() * y;
+      S fr_dot = -gains_.gamma_fr * (Kty[0] * phi.phi_x / m + Kty[1] * phi.phi_Mf / J);
+      S mu_dot = -gains_.gamma_mu * (Kty[1] * phi.phi_Mmu / J + Kty[2] * phi.phi_y / m);
+      fr_dot = project_rate(fr_hat, fr_dot, gains_.fr_min, gains_.fr_max);
+      mu_dot = project_rate(mu_hat, mu_dot, gains_.mu_min, gains_.mu_max);
+      if (math::isfinite(fr_dot) && math::isfinite(mu_dot)) {
+        (*xc_dot)[kIolFrHat] = fr_dot;
+        (*xc_dot)[kIolMuHat] = mu_dot;
+      }
     }
     return out;
+  }
+
+  /// While adapting: clamps (fr_hat, mu_hat) into the box.
+  void project(State& xc) const override {
+    if (!gains_.adaptive()) return;
+    xc[kIolFrHat] = math::clamp(xc[kIolFrHat], gains_.fr_min, gains_.fr_max);
+    xc[kIolMuHat] = math::clamp(xc[kIolMuHat], gains_.mu_min, gains_.mu_max);
+  }
+
+  /// While adapting: the model's estimates (fr_hat, mu_hat), clamped into the box; else zero (no state).
+  State initial_state(const trajectory::ReferenceSample<S>& /*ref*/, const model::StateVector<S>& /*x*/) const override {
+    State xc = State::Zero();
+    if (!gains_.adaptive()) return xc;
+    xc[kIolFrHat] = model_.estimates.fr;
+    xc[kIolMuHat] = model_.estimates.mu;
+    project(xc);
+    return xc;
   }
 
  private:

@@ -39,11 +39,11 @@ model::StateVector<double> reference_state(const model::VehicleParams<double>& v
   return x;
 }
 
-/// The law's u at (ref, x), in paper mode (no actuator bounds).
+/// The law's u at (ref, x), in paper mode (no actuator bounds); an adapting law with its initial estimates, the
+/// nominal model's.
 Eigen::Vector2d law(const control::IolController<double>& c, const trajectory::ReferenceSample<double>& ref,
                     const model::StateVector<double>& x) {
-  const control::TrackingController<double>::State xc = control::TrackingController<double>::State::Zero();
-  return c.evaluate(ref, x, xc, nullptr).u;
+  return c.evaluate(ref, x, c.initial_state(ref, x), nullptr).u;
 }
 
 model::StateVector<double> plant_rate(const control::ControllerModel<double>& m, const model::StateVector<double>& x,

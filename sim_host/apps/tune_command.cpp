@@ -32,6 +32,7 @@ std::string fmt(double v) {
 int tune_command(int argc, char** argv) {
   TuneSpec spec;
   std::vector<std::string> files, boxes;
+  bool only_boxes = false;
   std::string controller, mode = "paper", out, joint = "mean";
   spec.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
   std::string command = "skid-sim tune";
@@ -62,6 +63,7 @@ int tune_command(int argc, char** argv) {
         spec.weights.margin_m = cli::number_option(a, value("--w-margin"), config::Interval{"[0, 1e3]", 0, 1e3, true, true});
       else if (a == "--out") out = cli::nonempty_option(a, value("--out"));
       else if (a == "--quiet") spec.progress = false;
+      else if (a == "--only-boxes") only_boxes = true;
       else if (!a.empty() && a[0] == '-') return usage("unknown option " + a);
       else files.push_back(a);
     }
@@ -74,9 +76,12 @@ int tune_command(int argc, char** argv) {
     return usage("--controller must be one of iol, dfl, backstepping (got '" + controller + "')");
   if (mode != "paper" && mode != "firmware") return usage("--mode must be paper or firmware (got '" + mode + "')");
   spec.mode = mode == "paper" ? Mode::kPaper : Mode::kFirmware;
-  if (joint != "mean" && joint != "max" && joint != "ratio")
-    return usage("--joint must be mean, max or ratio (got '" + joint + "')");
-  spec.joint = joint == "max" ? JointCost::kMax : joint == "ratio" ? JointCost::kWorstRatio : JointCost::kMean;
+  if (joint != "mean" && joint != "max" && joint != "ratio" && joint != "ratio-mean")
+    return usage("--joint must be mean, max, ratio or ratio-mean (got '" + joint + "')");
+  spec.joint = joint == "max"          ? JointCost::kMax
+               : joint == "ratio"      ? JointCost::kWorstRatio
+               : joint == "ratio-mean" ? JointCost::kMeanRatio
+                                       : JointCost::kMean;
   for (const std::string& f : files) {
     try {
       spec.scenarios.push_back(load_scenario(f));
@@ -85,7 +90,8 @@ int tune_command(int argc, char** argv) {
       return 2;
     }
   }
-  spec.keys = default_keys(spec.scenarios.front(), spec.controller);
+  if (only_boxes && boxes.empty()) return usage("--only-boxes needs at least one --box");
+  if (!only_boxes) spec.keys = default_keys(spec.scenarios.front(), spec.controller);
   for (const std::string& b : boxes) {
     TuneKey k;
     const std::string err = parse_box(b, spec.scenarios.front(), spec.controller, k);
@@ -106,7 +112,9 @@ int tune_command(int argc, char** argv) {
   report += "command: " + command + "\n";
   const char* how = spec.joint == JointCost::kMax          ? "largest"
                     : spec.joint == JointCost::kWorstRatio ? "largest ratio to each scenario's own gains"
-                                                           : "mean";
+                    : spec.joint == JointCost::kMeanRatio
+                        ? "mean ratio to each scenario's own gains, none above 1"
+                        : "mean";
   report += "cost: " + std::string(how) + " over the scenarios; hand-set " +
             fmt(r.hand_cost) + ", tuned " + fmt(r.best_cost) + " (" + std::to_string(r.evaluations) +
             " evaluations, " + std::to_string(r.global_evaluations) + " in the global stage)\n";

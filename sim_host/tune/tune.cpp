@@ -170,20 +170,25 @@ ScenarioCost scenario_cost(const Scenario& sc, control::ControllerKind kind, Mod
 }
 
 double joint_cost(const std::vector<ScenarioCost>& terms, JointCost joint, const std::vector<ScenarioCost>& own) {
-  if (joint == JointCost::kWorstRatio && own.size() != terms.size())
-    throw std::invalid_argument("joint_cost: the ratio needs each scenario's own cost");
-  double sum = 0, worst = 0, worst_ratio = 0;
+  const bool ratios = joint == JointCost::kWorstRatio || joint == JointCost::kMeanRatio;
+  if (ratios && own.size() != terms.size()) throw std::invalid_argument("joint_cost: the ratio needs each scenario's own cost");
+  double sum = 0, worst = 0, ratio_sum = 0, worst_ratio = 0;
   for (std::size_t i = 0; i < terms.size(); ++i) {
     sum += terms[i].cost;
     worst = std::max(worst, terms[i].cost);
-    if (joint == JointCost::kWorstRatio) worst_ratio = std::max(worst_ratio, terms[i].cost / std::max(own[i].cost, 1e-12));
+    if (!ratios) continue;
+    const double r = terms[i].cost / std::max(own[i].cost, 1e-12);
+    ratio_sum += r;
+    worst_ratio = std::max(worst_ratio, r);
   }
+  const double n = static_cast<double>(std::max<std::size_t>(1, terms.size()));
   switch (joint) {
     case JointCost::kMax: return worst;
     case JointCost::kWorstRatio: return worst_ratio;
+    case JointCost::kMeanRatio: return worst_ratio > 1 ? worst_ratio : ratio_sum / n;  // any mean <= 1 beats it
     case JointCost::kMean: break;
   }
-  return sum / static_cast<double>(std::max<std::size_t>(1, terms.size()));
+  return sum / n;
 }
 
 namespace {
@@ -306,7 +311,8 @@ TuneResult tune(const TuneSpec& spec) {
   Objective obj(spec, res.own_terms);
   // Each scenario with its own gains (the ratio's references), then the hand-set gains (the first scenario's,
   // clipped into the boxes): the reference cost, and a member of the population.
-  if (spec.joint == JointCost::kWorstRatio) res.own_terms = obj.evaluate({}, false);
+  if (spec.joint == JointCost::kWorstRatio || spec.joint == JointCost::kMeanRatio)
+    res.own_terms = obj.evaluate({}, false);
   res.hand_terms = obj.evaluate(res.hand);
   res.hand_cost = joint_cost(res.hand_terms, spec.joint, res.own_terms);
   obj(u);

@@ -54,7 +54,7 @@ struct ScenarioCost {
   double cost = 0;
 };
 
-enum class JointCost { kMean, kMax, kWorstRatio };
+enum class JointCost { kMean, kMax, kWorstRatio, kMeanRatio };
 
 struct TuneSpec {
   std::vector<Scenario> scenarios;
@@ -97,8 +97,9 @@ std::string apply_values(Scenario& sc, const std::vector<TuneKey>& keys, const s
 ScenarioCost scenario_cost(const Scenario& sc, control::ControllerKind kind, Mode mode, const CostWeights& w,
                            bool gain_checks);
 
-/// The joint cost of per-scenario costs: their mean, their largest, or (kWorstRatio) the largest terms[i].cost /
-/// own[i].cost, own being each scenario's cost with its own gains (same order and size as terms).
+/// The joint cost of per-scenario costs: their mean, their largest, (kWorstRatio) the largest ratio terms[i].cost /
+/// own[i].cost, own being each scenario's cost with its own gains (same order and size as terms), or (kMeanRatio)
+/// the mean of those ratios while none is above 1, else the largest (> 1, so above every admissible mean).
 double joint_cost(const std::vector<ScenarioCost>& terms, JointCost joint,
                   const std::vector<ScenarioCost>& own = {});
 

@@ -24,4 +24,18 @@ if abs(tuned - ran) > 6e-5:
 if not cost < hand:
     sys.exit(f"tune_gains_file: tuned cost {cost} not below the hand-set {hand}")
 PY
+
+# --only-boxes: the search varies the boxed key alone; every other gain of the file is the scenario's.
+"$sim" tune "$work/short.yaml" --controller iol --mode firmware --evals 6 --seed 3 --quiet --only-boxes \
+  --box controllers.iol.gamma_mu=1e-8:1e-4 --out "$work/only.yaml" > "$work/only.txt"
+keys=$(grep -c '^controllers\.iol\.' "$work/only.txt")
+[ "$keys" = 1 ] || { echo "tune_gains_file: --only-boxes searched $keys keys, not 1"; exit 1; }
+grep -q '^controllers\.iol\.gamma_mu: 0 -> ' "$work/only.txt" || { echo "tune_gains_file: gamma_mu not searched"; exit 1; }
+kp_scenario=$(sed -nE 's/.*iol: \{Kp: \[([^]]*)\].*/\1/p' "$work/short.yaml")
+kp_file=$(sed -nE 's/^    Kp: \[(.*)\]$/\1/p' "$work/only.yaml")
+[ "$kp_scenario" = "$kp_file" ] || { echo "tune_gains_file: Kp [$kp_file] is not the scenario's [$kp_scenario]"; exit 1; }
+if "$sim" tune "$work/short.yaml" --controller iol --only-boxes --quiet --out "$work/none.yaml" 2> "$work/err.txt"; then
+  echo "tune_gains_file: --only-boxes without --box was accepted"; exit 1
+fi
+grep -q -- '--only-boxes needs at least one --box' "$work/err.txt" || { echo "tune_gains_file: unclear error"; exit 1; }
 echo "tune_gains_file: PASS"

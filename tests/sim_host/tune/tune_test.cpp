@@ -87,6 +87,13 @@ TEST(Tune, JointCostIsTheMeanTheLargestOrTheWorstRatio) {
   DOUBLES_EQUAL(4, sim::joint_cost(t, sim::JointCost::kMax), 0);
   DOUBLES_EQUAL(2, sim::joint_cost(t, sim::JointCost::kWorstRatio, own), 1e-15);
   CHECK_THROWS(std::invalid_argument, sim::joint_cost(t, sim::JointCost::kWorstRatio));
+  // the mean ratio counts only while no scenario is worse: here one is (2), so the largest ratio
+  DOUBLES_EQUAL(2, sim::joint_cost(t, sim::JointCost::kMeanRatio, own), 1e-15);
+  own[0].cost = 1.25;  // ratios 0.8, 1.6 -> 1.6 still
+  DOUBLES_EQUAL(1.6, sim::joint_cost(t, sim::JointCost::kMeanRatio, own), 1e-15);
+  own[1].cost = 5;  // ratios 0.8, 0.8, 0.5: every scenario better, their mean
+  DOUBLES_EQUAL(2.1 / 3, sim::joint_cost(t, sim::JointCost::kMeanRatio, own), 1e-15);
+  CHECK_THROWS(std::invalid_argument, sim::joint_cost(t, sim::JointCost::kMeanRatio));
 }
 
 TEST(Tune, BoxesComeFromTheTables) {

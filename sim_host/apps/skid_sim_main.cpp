@@ -70,7 +70,7 @@ constexpr const char* kUsage =
     "  skid-sim config-doc --check|--write MARKDOWN...\n"
     "  skid-sim scalars [SCENARIO_FILE...] [--mode paper|firmware|both] [--out FILE]\n"
     "  skid-sim sweep SCENARIO_FILE --vary KEY=LO:HI|KEY=+-D|KEY=+-P% ... --runs N --seed S\n"
-    "                 [--controller iol|dfl|backstepping|all|C1,C2] [--mode firmware|paper] [--threads T]\n"
+    "                 [--controller iol|dfl|backstepping|all|C1,C2] [--mode firmware|paper] [--gains FILE] [--threads T]\n"
     "                 [--shard K/N | --run I] [--out DIR] [--plot] [--quiet]\n"
     "  skid-sim merge OUT_DIR SHARD_CSV... [--plot]\n";
 
@@ -547,6 +547,7 @@ int cmd_sweep(int argc, char** argv) {
     else if (a == "--mode") mode = value("--mode");
     else if (a == "--out") out = skid::cli::nonempty_option(a, value("--out"));
     else if (a == "--vary") vary.push_back(value("--vary"));
+    else if (a == "--gains") spec.gains_file = skid::cli::nonempty_option(a, value("--gains"));
     else if (a == "--plot") plot = true;
     else if (a == "--quiet") spec.progress = false;
     else if (a == "--runs") {
@@ -595,7 +596,7 @@ int cmd_sweep(int argc, char** argv) {
     }
   }
   skid::sim::Scenario sc;
-  if (!load_one_scenario(spec.scenario_file, "", sc)) return 2;
+  if (!load_one_scenario(spec.scenario_file, spec.gains_file, sc)) return 2;
   for (const auto& v : vary) {
     skid::sim::VaryRange r;
     const std::string err = skid::sim::parse_vary(v, sc, r);

@@ -132,7 +132,9 @@ std::vector<std::uint64_t> sweep_indices(const SweepSpec& spec) {
 
 SweepMeta sweep_meta(const SweepSpec& spec) {
   SweepMeta m;
-  std::string cmd = "skid-sim sweep " + spec.scenario_file + " --controller ";
+  std::string cmd = "skid-sim sweep " + spec.scenario_file;
+  if (!spec.gains_file.empty()) cmd += " --gains " + spec.gains_file;
+  cmd += " --controller ";
   for (std::size_t i = 0; i < spec.controllers.size(); ++i)
     cmd += std::string(i ? "," : "") + control::to_string(spec.controllers[i]);
   for (const auto& r : spec.ranges) {

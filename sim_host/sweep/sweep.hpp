@@ -38,6 +38,7 @@ std::vector<double> draw_run(std::uint64_t seed, std::uint64_t index, const std:
 
 struct SweepSpec {
   std::string scenario_file;
+  std::string gains_file;  ///< a gains file over the scenario's controllers ("" none; docs/tuning.md)
   std::vector<control::ControllerKind> controllers;
   std::vector<VaryRange> ranges;
   std::uint64_t runs = 0;

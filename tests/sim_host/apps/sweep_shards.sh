@@ -23,4 +23,18 @@ if "$sim" merge "$work/twice" "$work/shard0/sweep.csv" "$work/shard0/sweep.csv" 
   echo "sweep_shards: merge accepted a shard twice"; exit 1
 fi
 grep -q "in more than one shard CSV" "$work/err.txt"
+# --gains FILE sweeps the scenario with the file's gains: the same rows as a copy of the scenario with them written
+# in, and not the rows of the scenario's own gains; the header names the file
+printf 'controllers:\n  iol: {K0: [6, 6]}\n' > "$work/gains.yaml"
+sed 's/K0: \[40, 40\]/K0: [6, 6]/' "$work/short.yaml" > "$work/edited.yaml"
+grep -q 'K0: \[6, 6\]' "$work/edited.yaml" || { echo "sweep_shards: the scenario's K0 is not [40, 40]"; exit 1; }
+g_args=(--controller iol --vary terrain.mu=0.5:0.9 --runs 3 --seed 7 --threads 1 --quiet)
+"$sim" sweep "$work/short.yaml" --gains "$work/gains.yaml" "${g_args[@]}" --out "$work/gains" > /dev/null
+"$sim" sweep "$work/edited.yaml" "${g_args[@]}" --out "$work/edited" > /dev/null
+"$sim" sweep "$work/short.yaml" "${g_args[@]}" --out "$work/own" > /dev/null
+diff <(grep '^[0-9]' "$work/gains/sweep.csv") <(grep '^[0-9]' "$work/edited/sweep.csv")
+if diff -q <(grep '^[0-9]' "$work/gains/sweep.csv") <(grep '^[0-9]' "$work/own/sweep.csv") > /dev/null; then
+  echo "sweep_shards: --gains changed nothing"; exit 1
+fi
+grep -q -- "--gains $work/gains.yaml" "$work/gains/sweep.csv" || { echo "sweep_shards: header without --gains"; exit 1; }
 echo "sweep_shards: PASS"

@@ -31,6 +31,16 @@ skid_add_vcan_test(hil_byte_identity_lost_frames IFACE vcan_hil_lf TIMEOUT 600
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
           $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-lost-frames/paper-poly.yaml iol 3
   LABELS hil)
+# The same with the IOL adapting its friction estimates (controllers.iol.gamma_*, docs/iol-adaptation.md): the
+# controller state (fr_hat, mu_hat) is integrated alike in both paths, and skid-fw reads the gains from the robot
+# configuration at full precision.
+string(REPLACE "kinematics: paper}" "kinematics: paper, gamma_fr: 1.2345678901234e-06, gamma_mu: 3.3e-06}"
+       _poly_adaptive "${_poly}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-adaptive/paper-poly.yaml "${_poly_adaptive}")
+skid_add_vcan_test(hil_byte_identity_adaptive_iol IFACE vcan_hil_ad TIMEOUT 600
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
+          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-adaptive/paper-poly.yaml iol 3
+  LABELS hil)
 # Real-time mode over vcan completes and prints its statistics (no timing thresholds).
 skid_add_vcan_test(hil_realtime_completes IFACE vcan_hil_rt TIMEOUT 300
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_realtime.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw> $<TARGET_FILE:skid-plant>

@@ -27,7 +27,8 @@ bool encode_pdo(const PdoLayout& layout, const std::uint64_t* values, std::uint3
   std::uint64_t payload = 0;
   for (int i = 0; i < layout.count; ++i) payload |= (values[i] & layout.mask[i]) << layout.offset[i];
   out = hal::CanFrame::standard(cob, layout.dlc);
-  for (int i = 0; i < 8; ++i) out.data[i] = i < layout.dlc ? static_cast<std::uint8_t>(payload >> (8 * i)) : 0;
+  // the fields end within dlc bytes (pdo_layout), so the bytes beyond them come out 0
+  for (int i = 0; i < 8; ++i) out.data[i] = static_cast<std::uint8_t>(payload >> (8 * i));
   return true;
 }
 

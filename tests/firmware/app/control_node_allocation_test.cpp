@@ -147,6 +147,19 @@ TEST(ControlNodeAllocation, RunningCyclesWithTheEnvelopeAllocateNothing) {
   check_cycles_allocate_nothing(cfg);
 }
 
+// The IOL adapting its friction estimates (controllers.iol.gamma_*): the adaptation's step allocates nothing, and
+// it did adapt.
+TEST(ControlNodeAllocation, RunningCyclesWithTheAdaptingIolAllocateNothing) {
+  control::IolGains<double> g;
+  g.gamma_fr = 1e-5;
+  g.gamma_mu = 1e-5;
+  const control::ControllerModel<double> cm{};
+  iol = control::IolController<double>{cm, g};
+  check_cycles_allocate_nothing(app::ControlNodeConfig{});
+  LONGS_EQUAL(2, iol.state_dim());
+  CHECK(iol.state()[control::kIolFrHat] != cm.estimates.fr || iol.state()[control::kIolMuHat] != cm.estimates.mu);
+}
+
 TEST(ControlNodeAllocation, AControlledStopWithItsBrakingAllocatesNothing) {
   check_cycles_allocate_nothing(envelope_config(), true);
 }

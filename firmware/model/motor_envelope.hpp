@@ -56,9 +56,10 @@ struct MotorEnvelope {
   /// the command clamped to bounds(wheel_speed_radps).
   S limit(S command_nm, S wheel_speed_radps) const {
     if (!enabled) return command_nm;
-    const Bounds b = bounds(wheel_speed_radps);
-    return math::clamp(command_nm, b.lo_nm, b.hi_nm);
+    return within(command_nm, bounds(wheel_speed_radps));
   }
+  /// limit() with the bounds at the wheel's speed given (wheels that turn alike share them); enabled only.
+  static S within(S command_nm, const Bounds& b) { return math::clamp(command_nm, b.lo_nm, b.hi_nm); }
 
   /// The value the start-up writes to 0x6072 (per mille of the rated torque 0x6076): peak / rated when enabled,
   /// else 32767 (the INTEGER16 range of 0x6071: no limit but the wire's).

@@ -70,8 +70,8 @@ constexpr const char* kUsage =
     "  skid-sim config-doc --check|--write MARKDOWN...\n"
     "  skid-sim scalars [SCENARIO_FILE...] [--mode paper|firmware|both] [--out FILE]\n"
     "  skid-sim sweep SCENARIO_FILE --vary KEY=LO:HI|KEY=+-D|KEY=+-P% ... --runs N --seed S\n"
-    "                 [--controller iol|dfl|backstepping|all|C1,C2] [--mode firmware|paper] [--gains FILE] [--threads T]\n"
-    "                 [--shard K/N | --run I] [--out DIR] [--plot] [--quiet]\n"
+    "                 [--controller iol|dfl|backstepping|all|C1,C2] [--mode firmware|paper] [--gains FILE]\n"
+    "                 [--threads T] [--shard K/N | --run I] [--out DIR] [--plot] [--quiet]\n"
     "  skid-sim merge OUT_DIR SHARD_CSV... [--plot]\n";
 
 int usage_error(const std::string& msg) {

@@ -17,15 +17,15 @@ void RobotPlant::update_applied() { applied_at(x_, applied_, applied_u_); }
 
 void RobotPlant::applied_at(const State& x, model::WheelTorques<double>& applied, Input& u) const {
   if (config_.motor.enabled) {
-    // limit() per wheel is the clamp into bounds() at its speed; the wheels of a side share it (1, 4 left; 2, 3
-    // right), so each side's bounds are computed once
+    // limit() per wheel, with each side's bounds computed once: its wheels turn alike (1, 4 left; 2, 3 right)
+    using Envelope = model::MotorEnvelope<double>;
     const std::array<double, 4> speed = wheel_speeds_at(x);
-    const model::MotorEnvelope<double>::Bounds left = config_.motor.bounds(speed[0]);
-    const model::MotorEnvelope<double>::Bounds right = config_.motor.bounds(speed[1]);
-    applied.nm[0] = math::clamp(targets_.nm[0], left.lo_nm, left.hi_nm);
-    applied.nm[1] = math::clamp(targets_.nm[1], right.lo_nm, right.hi_nm);
-    applied.nm[2] = math::clamp(targets_.nm[2], right.lo_nm, right.hi_nm);
-    applied.nm[3] = math::clamp(targets_.nm[3], left.lo_nm, left.hi_nm);
+    const Envelope::Bounds left = config_.motor.bounds(speed[0]);
+    const Envelope::Bounds right = config_.motor.bounds(speed[1]);
+    applied.nm[0] = Envelope::within(targets_.nm[0], left);
+    applied.nm[1] = Envelope::within(targets_.nm[1], right);
+    applied.nm[2] = Envelope::within(targets_.nm[2], right);
+    applied.nm[3] = Envelope::within(targets_.nm[3], left);
   } else {
     applied = targets_;
   }

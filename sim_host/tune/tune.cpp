@@ -170,7 +170,7 @@ ScenarioCost scenario_cost(const Scenario& sc, control::ControllerKind kind, Mod
 }
 
 double joint_cost(const std::vector<ScenarioCost>& terms, JointCost joint, const std::vector<ScenarioCost>& own) {
-  const bool ratios = joint == JointCost::kWorstRatio || joint == JointCost::kMeanRatio;
+  const bool ratios = is_ratio(joint);
   if (ratios && own.size() != terms.size()) throw std::invalid_argument("joint_cost: the ratio needs each scenario's own cost");
   double sum = 0, worst = 0, ratio_sum = 0, worst_ratio = 0;
   for (std::size_t i = 0; i < terms.size(); ++i) {
@@ -311,8 +311,7 @@ TuneResult tune(const TuneSpec& spec) {
   Objective obj(spec, res.own_terms);
   // Each scenario with its own gains (the ratio's references), then the hand-set gains (the first scenario's,
   // clipped into the boxes): the reference cost, and a member of the population.
-  if (spec.joint == JointCost::kWorstRatio || spec.joint == JointCost::kMeanRatio)
-    res.own_terms = obj.evaluate({}, false);
+  if (is_ratio(spec.joint)) res.own_terms = obj.evaluate({}, false);
   res.hand_terms = obj.evaluate(res.hand);
   res.hand_cost = joint_cost(res.hand_terms, spec.joint, res.own_terms);
   obj(u);

@@ -55,6 +55,8 @@ struct ScenarioCost {
 };
 
 enum class JointCost { kMean, kMax, kWorstRatio, kMeanRatio };
+/// Whether the joint cost compares each scenario with its own gains (needs their costs).
+inline bool is_ratio(JointCost j) { return j == JointCost::kWorstRatio || j == JointCost::kMeanRatio; }
 
 struct TuneSpec {
   std::vector<Scenario> scenarios;
@@ -75,7 +77,7 @@ struct TuneResult {
   std::vector<double> hand, best;  ///< the keys' values: the hand-set (of the first scenario) and the tuned
   double hand_cost = 0, best_cost = 0;
   std::vector<ScenarioCost> hand_terms, best_terms;  ///< per scenario
-  std::vector<ScenarioCost> own_terms;  ///< per scenario, with its own gains (the references of kWorstRatio)
+  std::vector<ScenarioCost> own_terms;  ///< per scenario, with its own gains (the references of the ratio costs)
   int evaluations = 0;
   int global_evaluations = 0;
   control::ControllersConfig<double> tuned;  ///< the first scenario's controllers with the tuned values

@@ -21,6 +21,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(cmake/warnings.cmake)
+include(cmake/lto.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Build-time checks (tools/check-layers) where the build machine has python3.

@@ -16,3 +16,7 @@ target_link_libraries(hil_lockstep_bench PRIVATE skid_sim skid_emu skid_inmemory
 add_executable(plant_integrator_bench plant_integrator_bench.cpp)
 target_compile_definitions(plant_integrator_bench PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(plant_integrator_bench PRIVATE skid_sim skid_emu skid_inmemory_bus skid_hal_lockstep skid_warnings)
+
+foreach(b control_step_bench control_step_count hil_lockstep_bench plant_integrator_bench)
+  skid_link_time_optimized(${b})
+endforeach()

@@ -11,6 +11,7 @@ if(SKID_HAVE_TUNE)
   target_compile_definitions(skid-sim PRIVATE SKID_HAVE_TUNE)
   target_link_libraries(skid-sim PRIVATE skid_tune)
 endif()
+skid_link_time_optimized(skid-sim)
 
 # Host generator of the MPS2 images' replay data (firmware/boards/mps2 builds it in a nested host build).
 add_executable(skid-replay-recorder replay_recorder.cpp)
@@ -19,3 +20,4 @@ target_link_libraries(skid-replay-recorder PRIVATE skid_sim skid_cli_options ski
 # skid-plant: the emulated robot on a SocketCAN interface (host-in-the-loop against skid-fw).
 add_executable(skid-plant skid_plant_main.cpp)
 target_link_libraries(skid-plant PRIVATE skid_apps_common skid_cli_options skid_emu skid_hal_linux skid_warnings)
+skid_link_time_optimized(skid-plant)

@@ -27,4 +27,5 @@ if(SKID_BUILD_HOST)
   add_executable(skid-fw skid_fw_main.cpp)
   target_link_libraries(skid-fw PRIVATE skid_cli_options skid_config_file skid_csv_log skid_fault_text skid_hal_linux
                         skid_hal_lockstep skid_warnings)
+  skid_link_time_optimized(skid-fw)
 endif()

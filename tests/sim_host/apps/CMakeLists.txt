@@ -64,6 +64,11 @@ set_tests_properties(config_docs_match_the_tables config_doc_check_detects_a_sta
 add_test(NAME sweep_shards_merge_to_the_single_process_report
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh $<TARGET_FILE:skid-sim> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml)
 set_tests_properties(sweep_shards_merge_to_the_single_process_report PROPERTIES LABELS "sim_host;no-qemu-user")
+# tools/compare-sweeps (docs/robustness.md): hand-worked figures, a sweep against its own report, other draws refused.
+add_test(NAME compare_sweeps_pairs_the_runs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_sweeps.sh ${PROJECT_SOURCE_DIR}/tools/compare-sweeps
+                 $<TARGET_FILE:skid-sim> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml)
+set_tests_properties(compare_sweeps_pairs_the_runs PROPERTIES LABELS "sim_host;no-qemu-user" PASS_REGULAR_EXPRESSION "PASS")
 # Command-line numbers of the three programs: exit 2 naming the option.
 add_test(NAME cli_numbers_are_checked
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_numbers.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>

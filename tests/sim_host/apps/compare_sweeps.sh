@@ -22,6 +22,11 @@ want_iol='iol               4     0 / 0     2.5000 / 3.8500 / 4.0000 2.6045 / 3.
 want_dfl='dfl               2     0 / 1     2.0000 / 2.0000 / 2.0000 1.0000 / 1.0000 / 1.0000       0 /     0 /     0     0.500   0.500      1'
 grep -qxF "$want_iol" <<< "$out" || { echo "compare_sweeps: iol line"; echo "$out"; exit 1; }
 grep -qxF "$want_dfl" <<< "$out" || { echo "compare_sweeps: dfl line"; echo "$out"; exit 1; }
+# --count-worse: iol above 1.01 once (1.1) and above 1 twice; dfl's run failed in other alone counts.
+[[ $("$cmp_tool" "$work/base.csv" "$work/other.csv" --count-worse 1.01) == $'dfl 1\niol 1' ]] ||
+  { echo "compare_sweeps: --count-worse 1.01"; exit 1; }
+[[ $("$cmp_tool" "$work/base.csv" "$work/other.csv" --count-worse 1) == $'dfl 1\niol 2' ]] ||
+  { echo "compare_sweeps: --count-worse 1"; exit 1; }
 
 # A real sweep (2 s of the scenario) against itself: the percentiles are the sweep report's.
 sed 's/^duration_s: .*/duration_s: 2/; s/rms_window_s: \[.*\]/rms_window_s: [0, 2]/' "$scenario" > "$work/short.yaml"

@@ -55,6 +55,7 @@ ReferencePath::ReferencePath(const trajectory::AnyTrajectory<double>& traj, doub
     }
     levels_.push_back(std::move(up));
   }
+  candidates_.reserve(points_.size() - 1);
 }
 
 void ReferencePath::scan(std::size_t s0, std::size_t s1, const Eigen::Vector2d& z, double& best,
@@ -68,30 +69,64 @@ void ReferencePath::scan(std::size_t s0, std::size_t s1, const Eigen::Vector2d& 
   }
 }
 
-void ReferencePath::descend(int level, std::size_t i, const Eigen::Vector2d& z, double& best,
-                            std::size_t& best_segment) const {
+void ReferencePath::collect(int level, std::size_t i, const Eigen::Vector2d& c, double r2) const {
   if (level < 0) {
-    scan(i * kFan, std::min(points_.size() - 1, (i + 1) * kFan), z, best, best_segment);
+    for (std::size_t s = i * kFan; s < std::min(points_.size() - 1, (i + 1) * kFan); ++s) {
+      const double d2 = segment_distance_sq(c, points_[s], points_[s + 1]);
+      if (d2 <= r2) candidates_.push_back(Candidate{std::sqrt(d2), s});
+    }
     return;
   }
   const std::vector<Box>& boxes = levels_[static_cast<std::size_t>(level)];
-  for (std::size_t c = i * kFan; c < std::min(boxes.size(), (i + 1) * kFan); ++c)
-    if (boxes[c].distance_sq(z) < best) descend(level - 1, c, z, best, best_segment);
+  for (std::size_t b = i * kFan; b < std::min(boxes.size(), (i + 1) * kFan); ++b)
+    if (boxes[b].distance_sq(c) <= r2) collect(level - 1, b, c, r2);
 }
 
 double ReferencePath::distance(const Eigen::Vector2d& z) const {
   if (points_.size() < 2) return points_.empty() ? 0.0 : (points_[0] - z).norm();
-  // The previous answer's neighbourhood first: a tight bound, so that the boxes prune nearly everything. A box no
-  // nearer than the best segment so far cannot hold a nearer one, so the minimum over the segments scanned is the
-  // minimum over all of them, whatever the order.
+  double upper_sq = std::numeric_limits<double>::infinity();  // a bound on the nearest segment's squared distance
+  if (!candidates_.empty()) {
+    // Nearest candidates first; once a candidate's lower bound |c - s| - |z - c| reaches the best so far, no
+    // later one can be nearer.
+    const double e_m = (z - candidate_centre_).norm();
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t best_segment = last_segment_;
+    for (const Candidate& c : candidates_) {
+      const double lower_m = c.from_centre_m - e_m - kSlackM;
+      if (lower_m > 0 && lower_m * lower_m >= best) break;
+      const double d2 = segment_distance_sq(z, points_[c.segment], points_[c.segment + 1]);
+      if (d2 < best) {
+        best = d2;
+        best_segment = c.segment;
+      }
+    }
+    const double nearest_m = std::sqrt(best);
+    if (nearest_m + e_m + kSlackM <= candidate_radius_m_) {
+      last_segment_ = best_segment;
+      return nearest_m;
+    }
+    upper_sq = best;
+    last_segment_ = best_segment;
+  }
+  // A new centre at z. The nearest segment is no farther than any segment's distance, the previous answer's
+  // neighbourhood's or (above) the candidates': every segment within that bound plus the margin is collected,
+  // and the nearest is among them.
   const std::size_t segments = points_.size() - 1;
-  double best = std::numeric_limits<double>::infinity();
-  std::size_t best_segment = last_segment_;
   const std::size_t lo = last_segment_ >= kFan / 2 ? last_segment_ - kFan / 2 : 0;
-  scan(lo, std::min(segments, last_segment_ + kFan / 2 + 1), z, best, best_segment);
-  descend(static_cast<int>(levels_.size()) - 1, 0, z, best, best_segment);  // the roots: at most kFan boxes
-  last_segment_ = best_segment;
-  return std::sqrt(best);
+  scan(lo, std::min(segments, last_segment_ + kFan / 2 + 1), z, upper_sq, last_segment_);
+  const double upper_m = std::sqrt(upper_sq);
+  candidate_centre_ = z;
+  const double segment_m = (points_[last_segment_ + 1] - points_[last_segment_]).norm();
+  candidate_radius_m_ = upper_m + std::max(kCandidateMarginMinM, kCandidateMarginSegments * segment_m) +
+                        kCandidateMarginFraction * upper_m;
+  candidates_.clear();  // capacity: every segment (constructor), so collect() does not allocate
+  const double reach_m = candidate_radius_m_ + kSlackM;
+  collect(static_cast<int>(levels_.size()) - 1, 0, z, reach_m * reach_m);
+  if (candidates_.empty()) return std::sqrt(upper_sq);  // z not finite: no distance compares
+  std::sort(candidates_.begin(), candidates_.end(),
+            [](const Candidate& a, const Candidate& b) { return a.from_centre_m < b.from_centre_m; });
+  last_segment_ = candidates_.front().segment;
+  return candidates_.front().from_centre_m;  // sqrt is monotonic: the square root of the least squared distance
 }
 
 }  // namespace skid::sim

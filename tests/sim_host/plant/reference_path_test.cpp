@@ -1,7 +1,8 @@
 // ReferencePath::distance (the path-distance metric) against a brute-force scan of every segment of the same
-// polyline, for points along, near and far from the path in a random order and in the path's order (the
-// search starts at the previous answer's chunk and prunes by bounding boxes of two levels; pruning must never
-// skip the nearest segment).
+// polyline, to the bit: for points along, near and far from the path in a random order and in the path's order,
+// and for points that move as a robot does (a small step per query: tracking with an offset, lagging behind,
+// driving far away and back), where the answer comes from the candidates of an earlier query. Neither the
+// candidates nor the pruning by bounding boxes may ever miss the nearest segment.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -47,9 +48,30 @@ void check_scenario(const char* name) {
     const double t = i < 1000 ? t1 * i / 1000.0 : when(rng);
     const Eigen::Vector2d off = i < 2000 ? Eigen::Vector2d(near(rng), near(rng)) : Eigen::Vector2d(far(rng), far(rng));
     const Eigen::Vector2d z = traj.sample(t).p.head<2>() + off;
-    const double expected = brute_force(pts, z);
-    DOUBLES_EQUAL(expected, path.distance(z), 1e-12 * (1 + expected));
+    CHECK_EQUAL(brute_force(pts, z), path.distance(z));
   }
+
+  // Moving points over the first 20 s at most, 2 ms of reference time per query: tracking with a slowly turning offset of up to 0.3 m, then
+  // lagging behind at 0.6 of the reference's pace 0.1 m off, then from the path out to 30 m away and back.
+  const double t_moving = std::min(t1, 20.0);
+  const auto moving = [&](double t, int leg) -> Eigen::Vector2d {
+    const Eigen::Vector2d on = traj.sample(leg == 1 ? 0.6 * t : t).p.head<2>();
+    if (leg == 0) return on + Eigen::Vector2d(0.3 * std::sin(0.7 * t), 0.2 * std::cos(1.3 * t));
+    if (leg == 1) return on + Eigen::Vector2d(0.1, -0.1);
+    const double out = 30.0 * std::sin(M_PI * t / t_moving);
+    return on + Eigen::Vector2d(out, 0.5 * out);
+  };
+  for (int leg = 0; leg < 3; ++leg)
+    for (double t = 0; t <= t_moving; t += 0.002) {
+      const Eigen::Vector2d z = moving(t, leg);
+      CHECK_EQUAL(brute_force(pts, z), path.distance(z));
+    }
+
+  // A non-finite point (a diverged run) answers infinity and leaves no trace on the next query.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(std::isfinite(path.distance(Eigen::Vector2d(nan, 0.0))));
+  const Eigen::Vector2d z = moving(0.5 * t_moving, 0);
+  CHECK_EQUAL(brute_force(pts, z), path.distance(z));
 }
 
 }  // namespace

@@ -48,7 +48,7 @@ Vec to_vec(const State& x) { return {x[0], x[1], x[2], x[3], x[4], x[5]}; }
 
 }  // namespace
 
-bool Dopri5Integrator::advance(Rhs f, const void* f_ctx, State& x, double span_s, OnStep on_step, void* step_ctx) {
+bool Dopri5Integrator::advance(Rhs f, void* f_ctx, State& x, double span_s, OnStep on_step, void* step_ctx) {
   Controlled controlled{ComponentErrorChecker(tol_), odeint::default_step_adjuster<double, double>(), Stepper()};
   auto system = [&](const Vec& xv, Vec& dv, double /*t: autonomous within the span*/) {
     ++stats_.rhs_evals;

@@ -19,7 +19,7 @@ namespace skid::sim {
 class Dopri5Integrator {
  public:
   /// dx/dt = f(x) for the state x (the span's inputs are in ctx).
-  using Rhs = void (*)(const void* ctx, const State& x, State& dxdt);
+  using Rhs = void (*)(void* ctx, const State& x, State& dxdt);
   /// Called after every accepted step with the time since the span's start, the step's length and the new
   /// state; false stops the integration.
   using OnStep = bool (*)(void* ctx, double t_rel_s, double h_s, const State& x);
@@ -30,7 +30,10 @@ class Dopri5Integrator {
 
   /// Integrates x over [0, span_s]; the last accepted step ends at span_s exactly (t_rel_s == span_s).
   /// Returns false if on_step returned false (x then holds the state of that step).
-  bool advance(Rhs f, const void* f_ctx, State& x, double span_s, OnStep on_step, void* step_ctx);
+  /// f is first called at x as given; its last call is at the state left in x (first same as last: every step
+  /// ends with the derivative at its new state), so a caller can keep what depends on the state alone from that
+  /// call for the next span's first.
+  bool advance(Rhs f, void* f_ctx, State& x, double span_s, OnStep on_step, void* step_ctx);
 
   const AdaptiveTolerance& tolerance() const { return tol_; }
   const AdaptiveStats& stats() const { return stats_; }

@@ -4,11 +4,17 @@
 
 namespace skid::sim {
 
-State Plant::derivative(const State& x, const Input& u) const {
+model::StateTerms<double> Plant::terms_at(const State& x) const {
   const FrictionAt f = friction_at(x);
   const model::FrictionCoefficients<double> c{f.mu, f.fr, beta_};
-  return model::state_derivative(vehicle_, c, x, u[0], u[1]);
+  return model::state_terms(vehicle_, c, x);
 }
+
+State Plant::derivative(const State& x, const model::StateTerms<double>& terms, const Input& u) const {
+  return model::state_derivative(vehicle_, terms, x, u[0], u[1]);
+}
+
+State Plant::derivative(const State& x, const Input& u) const { return derivative(x, terms_at(x), u); }
 
 State Plant::rk4_step(const State& x, const Input& u, double h) const {
   const State k1 = derivative(x, u);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "model/rigid_body_dynamics.hpp"
 #include "model/vehicle_params.hpp"
 #include "model/vehicle_state.hpp"
 #include "plant/terrain.hpp"
@@ -24,6 +25,9 @@ class Plant {
 
   /// dx/dt with the friction coefficients of the terrain under the centre of mass.
   State derivative(const State& x, const Input& u) const;
+  /// The same from x's state terms (terms_at(x)): what depends on the state alone, for several inputs at one x.
+  State derivative(const State& x, const model::StateTerms<double>& terms, const Input& u) const;
+  model::StateTerms<double> terms_at(const State& x) const;
 
   /// One RK4 step of length h_s with u held constant.
   State rk4_step(const State& x, const Input& u, double h_s) const;

@@ -1,5 +1,7 @@
 #include "plant/robot_plant.hpp"
 
+#include <cassert>
+
 #include "model/friction.hpp"
 
 namespace skid::sim {
@@ -33,11 +35,17 @@ void RobotPlant::applied_at(const State& x, model::WheelTorques<double>& applied
   model::side_forces_to_inputs(plant_.vehicle(), f, u[0], u[1]);
 }
 
-State RobotPlant::derivative_at(const State& x) const {
+State RobotPlant::stage_derivative(const State& x) {
+  if (reuse_terms_) {
+    assert(x == x_);  // the span's first call (Dopri5Integrator::advance)
+    reuse_terms_ = false;
+  } else {
+    terms_ = plant_.terms_at(x);
+  }
   model::WheelTorques<double> applied;
   Input u;
   applied_at(x, applied, u);
-  return plant_.derivative(x, u);
+  return plant_.derivative(x, terms_, u);
 }
 
 }  // namespace skid::sim

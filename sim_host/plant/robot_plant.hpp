@@ -49,6 +49,7 @@ class RobotPlant {
   /// accumulation and divergence checks); if it returns false integration stops early and false is returned.
   template <class OnSubstep>
   bool advance(int n_substeps, OnSubstep&& on_substep) {
+    terms_of_state_ = false;
     for (int i = 0; i < n_substeps; ++i) {
       update_applied();
       x_ = plant_.rk4_step(x_, applied_u_, config_.substep_s);
@@ -71,21 +72,23 @@ class RobotPlant {
       RobotPlant* self;
       F* f;
     } ctx{this, &on_step};
+    // The span's first derivative is at x_, where the previous span's last one was (Dopri5Integrator::advance):
+    // the inputs are new, the state terms are those.
+    reuse_terms_ = terms_of_state_;
     const bool ok = dopri5_.advance(
-        [](const void* p, const State& x, State& dxdt) { dxdt = static_cast<const RobotPlant*>(p)->derivative_at(x); },
-        this, x_, period_s,
+        [](void* p, const State& x, State& dxdt) { dxdt = static_cast<RobotPlant*>(p)->stage_derivative(x); }, this,
+        x_, period_s,
         [](void* p, double t_rel_s, double h_s, const State& x) {
           Ctx& c = *static_cast<Ctx*>(p);
           c.self->x_ = x;
           return (*c.f)(t_rel_s, h_s, x);
         },
         &ctx);
+    terms_of_state_ = true;
     update_applied();
     return ok;
   }
 
-  /// dx/dt at x with the motors' torques at x's wheel speeds (the envelope applied to the held targets).
-  State derivative_at(const State& x) const;
   /// The counters of dopri5 (zero with rk4).
   const AdaptiveStats& integration_stats() const { return dopri5_.stats(); }
 
@@ -94,6 +97,9 @@ class RobotPlant {
   /// The torques the motors deliver at x's wheel speeds for the held targets, and the resulting u.
   void applied_at(const State& x, model::WheelTorques<double>& applied, Input& u) const;
   std::array<double, 4> wheel_speeds_at(const State& x) const;
+  /// dx/dt at a stage state x of dopri5 with the motors' torques at x's wheel speeds (the envelope applied to the
+  /// held targets); x's state terms are kept in terms_, or taken from there when reuse_terms_ says x is x_.
+  State stage_derivative(const State& x);
 
   Plant plant_;
   RobotPlantConfig config_;
@@ -102,6 +108,9 @@ class RobotPlant {
   model::WheelTorques<double> applied_{{0, 0, 0, 0}};
   Input applied_u_ = Input::Zero();
   Dopri5Integrator dopri5_;
+  model::StateTerms<double> terms_{};  ///< of the last stage_derivative()
+  bool terms_of_state_ = false;        ///< terms_ are x_'s (after a dopri5 span)
+  bool reuse_terms_ = false;           ///< the next stage_derivative() is at x_
 };
 
 }  // namespace skid::sim

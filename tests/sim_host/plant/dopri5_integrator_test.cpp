@@ -15,7 +15,7 @@ using namespace skid;
 
 namespace {
 
-void rhs(const void*, const sim::State& x, sim::State& d) {
+void rhs(void*, const sim::State& x, sim::State& d) {
   d << x[1], -x[0], -x[2], 1.0, -2.0 * x[4], x[0];
 }
 

@@ -7,20 +7,34 @@
 namespace skid::sim {
 namespace {
 
-double bilinear(const std::vector<double>& v, int nx, int ny, double fx, double fy) {
-  // A position that is not a number (a diverging state) has no friction: NaN, which the run's divergence check
-  // reports. It must not reach the index arithmetic below (a NaN survives std::clamp, and its conversion to int
-  // is undefined).
-  if (std::isnan(fx) || std::isnan(fy)) return std::numeric_limits<double>::quiet_NaN();
+/// The grid cell around a position in grid units (fx, fy) and the position's fractions within it.
+struct GridCell {
+  int i0, j0, i1, j1;
+  double tx, ty;
+};
+
+/// False for a position that is not a number (a diverging state): it has no friction, NaN, which the run's
+/// divergence check reports. It must not reach the index arithmetic (a NaN survives std::clamp, and its
+/// conversion to int is undefined).
+bool grid_cell(int nx, int ny, double fx, double fy, GridCell& c) {
+  if (std::isnan(fx) || std::isnan(fy)) return false;
   fx = std::clamp(fx, 0.0, static_cast<double>(nx - 1));
   fy = std::clamp(fy, 0.0, static_cast<double>(ny - 1));
-  const int i0 = std::min(static_cast<int>(fx), nx - 2 < 0 ? 0 : nx - 2);
-  const int j0 = std::min(static_cast<int>(fy), ny - 2 < 0 ? 0 : ny - 2);
-  const int i1 = std::min(i0 + 1, nx - 1);
-  const int j1 = std::min(j0 + 1, ny - 1);
-  const double tx = fx - i0, ty = fy - j0;
+  c.i0 = std::min(static_cast<int>(fx), nx - 2 < 0 ? 0 : nx - 2);
+  c.j0 = std::min(static_cast<int>(fy), ny - 2 < 0 ? 0 : ny - 2);
+  c.i1 = std::min(c.i0 + 1, nx - 1);
+  c.j1 = std::min(c.j0 + 1, ny - 1);
+  c.tx = fx - c.i0;
+  c.ty = fy - c.j0;
+  return true;
+}
+
+/// Bilinear interpolation of the grid values v (row-major, j outer) in cell c.
+double bilinear(const std::vector<double>& v, int nx, const GridCell& c) {
   const auto val = [&](int i, int j) { return v[static_cast<std::size_t>(j * nx + i)]; };
-  return (1 - ty) * ((1 - tx) * val(i0, j0) + tx * val(i1, j0)) + ty * ((1 - tx) * val(i0, j1) + tx * val(i1, j1));
+  const double tx = c.tx, ty = c.ty;
+  return (1 - ty) * ((1 - tx) * val(c.i0, c.j0) + tx * val(c.i1, c.j0)) +
+         ty * ((1 - tx) * val(c.i0, c.j1) + tx * val(c.i1, c.j1));
 }
 
 }  // namespace
@@ -39,7 +53,10 @@ FrictionAt TerrainMap::at(double X_m, double Y_m) const {
     case TerrainType::kGrid: {
       const double fx = (X_m - x0_m) / dx_m;
       const double fy = (Y_m - y0_m) / dy_m;
-      return {bilinear(mu_values, nx, ny, fx, fy), bilinear(fr_values, nx, ny, fx, fy)};
+      constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+      GridCell c;  // one cell for both maps
+      if (!grid_cell(nx, ny, fx, fy, c)) return {kNan, kNan};
+      return {bilinear(mu_values, nx, c), bilinear(fr_values, nx, c)};
     }
   }
   return {mu, fr};

@@ -56,6 +56,7 @@ class AnyTrajectory {
   }
 
   ReferenceSample<S> sample(S t_s) const { return get().sample(t_s); }
+  Eigen::Matrix<S, 3, 1> pose(S t_s) const { return get().pose(t_s); }
 
  private:
   TrajectoryKind kind_ = TrajectoryKind::kCircle;

@@ -154,6 +154,19 @@ class PolynomialTrajectory final : public Trajectory<S> {
 
   const PolynomialConfig<S>& config() const { return config_; }
 
+  /// sample(t_s).p to the bit: P and P' by the same recurrences as evaluate_polynomial(), the heading's atan2
+  /// and its unwrapping as sample() does them.
+  Eigen::Matrix<S, 3, 1> pose(S t_s) const override {
+    S x = S(0), dx = S(0), y = S(0), dy = S(0);
+    for (int k = kMaxPolynomialDegree; k >= 0; --k) {
+      dx = dx * t_s + x;
+      x = x * t_s + config_.x_coeffs[static_cast<std::size_t>(k)];
+      dy = dy * t_s + y;
+      y = y * t_s + config_.y_coeffs[static_cast<std::size_t>(k)];
+    }
+    return {x, y, table_.unwrap(heading_index(t_s), math::atan2(dy, dx))};
+  }
+
   ReferenceSample<S> sample(S t_s) const override {
     const PolynomialValue<S> x = evaluate_polynomial(config_.x_coeffs, t_s);
     const PolynomialValue<S> y = evaluate_polynomial(config_.y_coeffs, t_s);
@@ -162,16 +175,8 @@ class PolynomialTrajectory final : public Trajectory<S> {
     d.ddz << x.ddf, y.ddf;
     d.dddz << x.dddf, y.dddf;
     const TangentHeading<S> h = tangent_heading(d);
-    // Nearest table entry; t < 0 maps to entry 0, t beyond the horizon to the last entry.
-    const S cells = t_s / cell_s_;
-    int index = 0;
-    if (cells >= static_cast<S>(kPolynomialHeadingCells)) {
-      index = kPolynomialHeadingCells;
-    } else if (cells > S(0)) {
-      index = static_cast<int>(cells + S(0.5));
-    }
     ReferenceSample<S> r;
-    r.p << x.f, y.f, table_.unwrap(index, h.theta_raw_rad);
+    r.p << x.f, y.f, table_.unwrap(heading_index(t_s), h.theta_raw_rad);
     r.dp << x.df, y.df, h.dtheta_radps;
     r.ddp << x.ddf, y.ddf, h.ddtheta_radps2;
     r.dddz = d.dddz;
@@ -179,6 +184,14 @@ class PolynomialTrajectory final : public Trajectory<S> {
   }
 
  private:
+  /// The nearest table entry; t < 0 maps to entry 0, t beyond the horizon to the last entry.
+  int heading_index(S t_s) const {
+    const S cells = t_s / cell_s_;
+    if (cells >= static_cast<S>(kPolynomialHeadingCells)) return kPolynomialHeadingCells;
+    if (cells > S(0)) return static_cast<int>(cells + S(0.5));
+    return 0;
+  }
+
   PolynomialConfig<S> config_{};
   HeadingTable<S, kPolynomialHeadingCells + 1> table_{};
   S cell_s_ = S(1);

@@ -22,6 +22,9 @@ class Trajectory {
  public:
   virtual ~Trajectory() = default;
   virtual ReferenceSample<S> sample(S t_s) const = 0;
+  /// p_r alone, the same values as sample(t_s).p; a trajectory overrides it where that is cheaper than the
+  /// whole sample (the simulation's tracking error at every plant step needs no derivatives).
+  virtual Eigen::Matrix<S, 3, 1> pose(S t_s) const { return sample(t_s).p; }
 };
 
 }  // namespace skid::trajectory

@@ -96,7 +96,7 @@ void RobotEmulator::on_frame(const hal::CanFrame& frame, canopen::FrameSink& sin
 }
 
 bool RobotEmulator::track(double t_s, const sim::State& x) {
-  const Eigen::Vector3d pt = model::point_pose(sc_.robot.vehicle, x) - traj_.sample(t_s).p;  // eq. (8)
+  const Eigen::Vector3d pt = model::point_pose(sc_.robot.vehicle, x) - traj_.pose(t_s);  // eq. (8)
   acc_.add(t_s, pt);
   t_end_s_ = t_s;
   const std::string why = sim::divergence_reason(sc_.divergence, x, pt);
@@ -113,7 +113,7 @@ PlantSample RobotEmulator::plant_sample() const {
   s.k = k_;
   s.t_s = static_cast<double>(k_) * period_s_;
   s.truth = robot_.state();
-  s.p_tilde = model::point_pose(sc_.robot.vehicle, s.truth) - traj_.sample(s.t_s).p;
+  s.p_tilde = model::point_pose(sc_.robot.vehicle, s.truth) - traj_.pose(s.t_s);
   s.torque_applied = robot_.applied_torques();
   s.u_applied = robot_.applied_input();
   s.friction = plant_.friction_at(s.truth);

@@ -35,7 +35,7 @@ ReferencePath::ReferencePath(const trajectory::AnyTrajectory<double>& traj, doub
   points_.reserve(static_cast<std::size_t>(n + 1));
   for (long long i = 0; i <= n; ++i) {
     const double t = t0_s + (t1_s - t0_s) * static_cast<double>(i) / static_cast<double>(n);
-    points_.push_back(traj.sample(t).p.head<2>());
+    points_.push_back(traj.pose(t).head<2>());
   }
   std::vector<Box> level;
   for (std::size_t s = 0; s + 1 < points_.size(); s += kFan) {

@@ -49,18 +49,21 @@ TEST(AnyTrajectory, BuildsEachKindLikeTheConcreteType) {
   skid::trajectory::CircleTrajectory<double> circle;
   CHECK_TRUE(circle.init(cfg.circle).ok());
   check_same(circle.sample(1.3), guarded_sample(any.get(), 1.3));
+  CHECK_TRUE(any.pose(1.3) == any.sample(1.3).p);  // pose(): the sample's p, whichever kind
 
   cfg.type = TrajectoryKind::kPolynomial;
   CHECK_TRUE(any.init(cfg).ok());
   skid::trajectory::PolynomialTrajectory<double> poly;
   CHECK_TRUE(poly.init(cfg.polynomial).ok());
   check_same(poly.sample(4.2), guarded_sample(any.get(), 4.2));
+  CHECK_TRUE(any.pose(4.2) == any.sample(4.2).p);  // pose(): the sample's p, whichever kind
 
   cfg.type = TrajectoryKind::kSine;
   CHECK_TRUE(any.init(cfg).ok());
   skid::trajectory::SineTrajectory<double> sine;
   CHECK_TRUE(sine.init(cfg.sine).ok());
   check_same(sine.sample(2.2), guarded_sample(any.get(), 2.2));
+  CHECK_TRUE(any.pose(2.2) == any.sample(2.2).p);  // pose(): the sample's p, whichever kind
 
   cfg.type = TrajectoryKind::kSpline;
   CHECK_TRUE(any.init(cfg).ok());
@@ -69,6 +72,7 @@ TEST(AnyTrajectory, BuildsEachKindLikeTheConcreteType) {
   CHECK_TRUE(spline.init(cfg.spline).ok());
   check_same(spline.sample(5.5), guarded_sample(any.get(), 5.5));
   check_same(spline.sample(5.5), any.sample(5.5));
+  CHECK_TRUE(any.pose(5.5) == any.sample(5.5).p);
 }
 
 TEST(AnyTrajectory, FailedInitKeepsThePreviousTrajectory) {

@@ -95,6 +95,30 @@ TEST(PolynomialTrajectory, LoopHeadingIsContinuousOutOfOrder) {
   }
 }
 
+// pose() is sample().p to the bit (the simulation's tracking error uses it at every plant step), on the paper's
+// path and on the loop whose raw heading wraps, before the start, within and beyond the heading table's horizon,
+// with the leading coefficients zero or not.
+TEST(PolynomialTrajectory, PoseIsTheSamplesPoseBitForBit) {
+  PolynomialTrajectory<double> loop, full;
+  CHECK_TRUE(loop.init(loop_config()).ok());
+  PolynomialConfig<double> cfg;
+  cfg.x_coeffs = {0.5, 1.0, 0.2, 0.25, -0.125, 0.01, -0.002, 0.0003};
+  cfg.heading_horizon_s = 5;
+  CHECK_TRUE(full.init(cfg).ok());
+  const PolynomialTrajectory<double> paper;
+  int compared = 0;
+  const PolynomialTrajectory<double>* const trajectories[] = {&paper, &loop, &full};
+  for (const PolynomialTrajectory<double>* traj : trajectories) {
+    for (double t = -1.0; t <= 130.0; t += 0.0137) {
+      const Eigen::Vector3d p = traj->sample(t).p;
+      const Eigen::Vector3d q = traj->pose(t);
+      for (int i = 0; i < 3; ++i) CHECK_TRUE(p(i) == q(i) || (std::isnan(p(i)) && std::isnan(q(i))));
+      ++compared;
+    }
+  }
+  CHECK(compared > 20000);
+}
+
 TEST(PolynomialTrajectory, RejectsInvalidConfig) {
   PolynomialConfig<double> cfg;
   cfg.x_coeffs = {0, 0, 1, 0, 0, 0, 0, 0};  // X = t^2, Y = 0: at rest at t = 0

@@ -1,10 +1,10 @@
 #include "plant/dopri5_integrator.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
+#include <boost/numeric/odeint/algebra/vector_space_algebra.hpp>
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
@@ -12,14 +12,13 @@ namespace skid::sim {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
-using Vec = std::array<double, 6>;
 
 /// odeint's ErrorChecker concept with one absolute tolerance per component: the largest ratio of the local error
 /// estimate to abs_tol[i] + rel_tol |x_i| (> 1: reject). A non-finite estimate counts as too large.
 class ComponentErrorChecker {
  public:
   using value_type = double;
-  using algebra_type = odeint::array_algebra;  // what odeint picks for std::array
+  using algebra_type = odeint::vector_space_algebra;
   using operations_type = odeint::default_operations;
 
   explicit ComponentErrorChecker(const AdaptiveTolerance& tol) : tol_(tol) {}
@@ -28,7 +27,7 @@ class ComponentErrorChecker {
   double error(algebra_type& /*algebra*/, const StateT& x_old, const DerivT& /*dxdt_old*/, ErrT& x_err,
                TimeT /*dt*/) const {
     double worst = 0;
-    for (std::size_t i = 0; i < x_err.size(); ++i) {
+    for (Eigen::Index i = 0; i < x_err.size(); ++i) {
       const double scale = tol_.abs_tol[i] + tol_.rel_tol * std::fabs(x_old[i]);
       const double r = std::fabs(x_err[i]) / scale;
       if (!(r <= std::numeric_limits<double>::max())) return std::numeric_limits<double>::infinity();
@@ -41,25 +40,28 @@ class ComponentErrorChecker {
   AdaptiveTolerance tol_;
 };
 
-using Stepper = odeint::runge_kutta_dopri5<Vec>;
+// The state is the Eigen vector itself, so that the right-hand side reads and writes odeint's buffers directly;
+// vector_space_algebra forms the stage sums as Eigen expressions, element by element in the order odeint's
+// operations write them (the same values as its array algebra gave: the integration did not change by a bit).
+using Stepper = odeint::runge_kutta_dopri5<State, double, State, double, odeint::vector_space_algebra>;
 using Controlled = odeint::controlled_runge_kutta<Stepper, ComponentErrorChecker>;
-
-Vec to_vec(const State& x) { return {x[0], x[1], x[2], x[3], x[4], x[5]}; }
 
 }  // namespace
 
 bool Dopri5Integrator::advance(Rhs f, void* f_ctx, State& x, double span_s, OnStep on_step, void* step_ctx) {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+  // odeint copies the stepper in; its stage buffers are not initialized before the first step writes them
   Controlled controlled{ComponentErrorChecker(tol_), odeint::default_step_adjuster<double, double>(), Stepper()};
-  auto system = [&](const Vec& xv, Vec& dv, double /*t: autonomous within the span*/) {
+#pragma GCC diagnostic pop
+  auto system = [&](const State& xv, State& dv, double /*t: autonomous within the span*/) {
     ++stats_.rhs_evals;
-    State d;
-    f(f_ctx, Eigen::Map<const State>(xv.data()), d);
-    for (std::size_t i = 0; i < 6; ++i) dv[i] = d[static_cast<Eigen::Index>(i)];
+    f(f_ctx, xv, dv);
   };
 
   ++stats_.periods;
   if (!(dt_ > 0)) dt_ = span_s;
-  Vec xv = to_vec(x), dxdt{}, x_new{}, dxdt_new{};
+  State xv = x, dxdt, x_new, dxdt_new;
   system(xv, dxdt, 0.0);  // the span's inputs are new: the derivative at its start is not the last one's
   double t = 0;
   while (t < span_s) {
@@ -81,7 +83,7 @@ bool Dopri5Integrator::advance(Rhs f, void* f_ctx, State& x, double span_s, OnSt
       dt_ = kMinStepS;
       xv = x_new;
       dxdt = dxdt_new;
-      x = Eigen::Map<const State>(xv.data());
+      x = xv;
       if (!on_step(step_ctx, t, h_min, x)) return false;
       continue;
     }
@@ -98,7 +100,7 @@ bool Dopri5Integrator::advance(Rhs f, void* f_ctx, State& x, double span_s, OnSt
     dt_ = std::min(dt_, span_s);
     xv = x_new;
     dxdt = dxdt_new;
-    x = Eigen::Map<const State>(xv.data());
+    x = xv;
     if (!on_step(step_ctx, t, h, x)) return false;
   }
   return true;

@@ -201,10 +201,11 @@ class ScriptedRobot : public BusPeer {
       if (n >= silent_from_sync) return;
       const std::uint64_t t0 = t + first_us + (n == delayed_sync ? delay_us : 0);
       const double rated[canopen::kWheelCount] = {30, 30, 30, 30};
-      for (int w = 0; w < canopen::kWheelCount; ++w)
-        bus.arrive(t0 + static_cast<std::uint64_t>(w) * step_us,
-                   canopen::encode_drive_feedback(layout, w, {stopped[w] ? std::uint16_t{0x0040} : std::uint16_t{0x0037}, 0.0, 0.0},
-                                                  rated[w], nullptr));
+      for (int wheel = 0; wheel < canopen::kWheelCount; ++wheel)
+        bus.arrive(t0 + static_cast<std::uint64_t>(wheel) * step_us,
+                   canopen::encode_drive_feedback(
+                       layout, wheel, {stopped[wheel] ? std::uint16_t{0x0040} : std::uint16_t{0x0037}, 0.0, 0.0},
+                       rated[wheel], nullptr));
       const canopen::LocalizationState s{};
       bus.arrive(t0 + 4 * step_us, canopen::encode_localization_pose(layout, s, nullptr));
       bus.arrive(t0 + 5 * step_us, canopen::encode_localization_twist(layout, s, nullptr));

@@ -196,7 +196,7 @@ TEST_GROUP(Startup) {
     loc_server.on_frame(f, bus);
   }
 
-  void run(StartupSequencer& seq, std::uint64_t until_us) {
+  void run_until(StartupSequencer& seq, std::uint64_t until_us) {
     for (; now <= until_us && !seq.operational() && !seq.failed(); now += 1000) {
       if (seq.sync_required()) {
         if (!sync.running()) sync.start(now);
@@ -300,7 +300,7 @@ TEST(Startup, PowerOnToOperationEnabled) {
   StartupSequencer seq(config);
   seq.start(now, bus);
   CHECK(bus.pending[0] == encode_nmt(NmtCommand::kResetCommunication, 0));
-  run(seq, 3000000);
+  run_until(seq, 3000000);
   CHECK_FALSE(seq.failed());
   CHECK_TRUE(seq.operational());
   for (int w = 0; w < 4; ++w) {
@@ -341,7 +341,7 @@ TEST(Startup, ADriveRatedDifferentlyGetsTheLimitOfTheIntendedPeak) {
   config.peak_torque_nm = 100.0;
   StartupSequencer seq(config);
   seq.start(now, bus);
-  run(seq, 3000000);
+  run_until(seq, 3000000);
   CHECK_TRUE(seq.operational());
   CHECK_EQUAL(4000u, drive[1].od.get(0x6072, 0));  // not 1000 x 100 / 30
   DOUBLES_EQUAL(100.0, seq.torque_limit_nm(1), 1e-9);
@@ -351,7 +351,7 @@ TEST(Startup, ALimitThatDoesNotFitUnsigned16FailsBeforeItIsWritten) {
   drive[0].build(layout.drive_node[0], 100);  // 0.1 N m rated: 1000 x 9 / 0.1 = 90000 per mille
   StartupSequencer seq(config);
   seq.start(now, bus);
-  run(seq, 3000000);
+  run_until(seq, 3000000);
   CHECK_TRUE(seq.failed());
   CHECK(seq.error().kind == StartupErrorKind::kMaxTorqueRange);
   CHECK_EQUAL(1, seq.error().node);
@@ -365,7 +365,7 @@ TEST(Startup, ARequiredObjectTheDriveLacksFailsNamingIt) {
   drive[2].remove(0x1016, 1);
   StartupSequencer seq(config);
   seq.start(now, bus);
-  run(seq, 3000000);
+  run_until(seq, 3000000);
   CHECK_TRUE(seq.failed());
   CHECK(seq.error().kind == StartupErrorKind::kObjectMissing);
   CHECK_EQUAL(3, seq.error().node);
@@ -379,7 +379,7 @@ TEST(Startup, OptionalObjectsTheDriveLacksAreSkipped) {
   drive[1].remove(0x1401, 5);
   StartupSequencer seq(config);
   seq.start(now, bus);
-  run(seq, 3000000);
+  run_until(seq, 3000000);
   CHECK_TRUE(seq.operational());
   CHECK_EQUAL(2u + 4u, seq.skipped_count());  // drive 2: 0x1019, the target deadline; then the localization node
   CHECK_EQUAL(2, seq.skipped()[0].node);
@@ -393,7 +393,7 @@ TEST(Startup, ADriveWithoutDummyMappingGetsItsOwnTargetRpdo) {
   drive[2].guard.refuse_dummy = true;
   StartupSequencer seq(config);
   seq.start(now, bus);
-  run(seq, 3000000);
+  run_until(seq, 3000000);
   CHECK_TRUE(seq.operational());
   CHECK_EQUAL(1u << 2, seq.own_target_mask());
   CHECK_EQUAL(0x303u, drive[2].od.get(0x1401, 1));
@@ -410,7 +410,7 @@ TEST(Startup, AnSdoRequestThatTimedOutIsSentAgain) {
   drive[0].drop_requests = 2;  // the first 0x6076 read and its first retry are lost
   StartupSequencer seq(config);
   seq.start(now, bus);
-  run(seq, 3000000);
+  run_until(seq, 3000000);
   CHECK_TRUE(seq.operational());
   CHECK_EQUAL(2u, seq.sdo_retries_used());
   // Without retries the same loss fails the start-up with the timeout.
@@ -420,7 +420,7 @@ TEST(Startup, AnSdoRequestThatTimedOutIsSentAgain) {
   StartupSequencer seq2(config);
   now += 1000;
   seq2.start(now, bus);
-  run(seq2, now + 3000000);
+  run_until(seq2, now + 3000000);
   CHECK_TRUE(seq2.failed());
   CHECK(seq2.error().kind == StartupErrorKind::kSdoFailed);
   CHECK(seq2.error().sdo_status == SdoStatus::kTimeout);
@@ -431,7 +431,7 @@ TEST(Startup, MissingBootUpNamesTheNode) {
   drive[2].responsive = false;
   StartupSequencer seq(config);
   seq.start(now, bus);
-  run(seq, 3000000);
+  run_until(seq, 3000000);
   CHECK_TRUE(seq.failed());
   CHECK(seq.error().kind == StartupErrorKind::kBootUpTimeout);
   CHECK_EQUAL(3, seq.error().node);
@@ -443,7 +443,7 @@ TEST(Startup, SdoAbortNamesNodeObjectAndCode) {
     if (drive[1].e[i].index == 0x6060) drive[1].e[i].access = OdAccess::kReadOnly;
   StartupSequencer seq(config);
   seq.start(now, bus);
-  run(seq, 3000000);
+  run_until(seq, 3000000);
   CHECK_TRUE(seq.failed());
   CHECK(seq.error().kind == StartupErrorKind::kSdoFailed);
   CHECK_EQUAL(2, seq.error().node);
@@ -455,7 +455,7 @@ TEST(Startup, SdoAbortNamesNodeObjectAndCode) {
 TEST(Startup, DriveStuckInFaultTimesOutWithItsState) {
   StartupSequencer seq(config);
   seq.start(now, bus);
-  run(seq, 3000000);  // finishes (operational)
+  run_until(seq, 3000000);  // finishes (operational)
   CHECK_TRUE(seq.operational());
   StartupSequencer seq2(config);
   now += 1000;
@@ -463,7 +463,7 @@ TEST(Startup, DriveStuckInFaultTimesOutWithItsState) {
   deliver(seq2);
   drive[3].dev.raise_fault();
   drive[3].dev.fault_reaction_complete();  // fault stays present: reset refused
-  run(seq2, now + 3000000);
+  run_until(seq2, now + 3000000);
   CHECK_TRUE(seq2.failed());
   CHECK(seq2.error().kind == StartupErrorKind::kEnableTimeout);
   CHECK_EQUAL(4, seq2.error().node);

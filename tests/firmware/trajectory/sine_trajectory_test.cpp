@@ -1,5 +1,6 @@
 // Sine path of paper 4.3 (sine_trajectory.hpp).
 #include <cmath>
+#include <limits>
 
 #include "math/scalar_math.hpp"
 #include "trajectory/sine_trajectory.hpp"
@@ -12,6 +13,7 @@ using skid::trajectory::test::check_derivatives;
 using skid::trajectory::test::guarded_sample;
 
 namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 }
 
@@ -66,7 +68,7 @@ TEST(SineTrajectory, RejectsInvalidConfig) {
   cfg.vx_mps = 0;
   STRCMP_EQUAL("vx_mps", cfg.check().field);
   cfg = {};
-  cfg.amplitude_m = INFINITY;
+  cfg.amplitude_m = kInf;
   STRCMP_EQUAL("amplitude_m", cfg.check().field);
   cfg = {};
   cfg.phase_rad = std::nan("");

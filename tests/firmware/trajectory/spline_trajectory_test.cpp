@@ -1,5 +1,6 @@
 // Clamped cubic spline through waypoints (spline_trajectory.hpp).
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "math/scalar_math.hpp"
@@ -16,6 +17,7 @@ using skid::trajectory::test::guarded_sample;
 using skid::test::path_of;
 
 namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 
 // A global cubic: the clamped spline through its samples with its exact end velocities is the cubic itself
@@ -222,7 +224,7 @@ TEST(SplineTrajectory, RejectsBadWaypointsNamingTheField) {
   STRCMP_EQUAL("waypoints[1].x_m", path_of(s.init(cfg)).c_str());
   cfg.waypoints[1].x_m = 1.0;
   cfg.end_velocity_given = true;
-  cfg.end_velocity_mps << INFINITY, 0.0;
+  cfg.end_velocity_mps << kInf, 0.0;
   STRCMP_EQUAL("end_velocity_mps", cfg.check().field);
   cfg.end_velocity_mps << 1.0, 0.0;
   CHECK_TRUE(s.init(cfg).ok());

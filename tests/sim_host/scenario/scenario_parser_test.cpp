@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,6 +21,8 @@
 using skid::sim::ScenarioError;
 
 namespace {
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const char* kBase = R"(
 name: t
@@ -115,10 +118,10 @@ TEST(ScenarioParser, GridTerrainInterpolatesBilinearly) {
   DOUBLES_EQUAL(0.15, sc.terrain.at(1.0, 1.0).fr, 1e-12);
   // A diverged state's position: no friction (NaN, which the run's divergence check reports), never an index
   // computed from NaN (undefined behaviour, a wild read). Infinities clamp like any far position.
-  CHECK_TRUE(std::isnan(sc.terrain.at(NAN, 1.0).mu));
-  CHECK_TRUE(std::isnan(sc.terrain.at(1.0, NAN).fr));
-  DOUBLES_EQUAL(0.8, sc.terrain.at(INFINITY, INFINITY).mu, 1e-12);
-  DOUBLES_EQUAL(0.2, sc.terrain.at(-INFINITY, -INFINITY).mu, 1e-12);
+  CHECK_TRUE(std::isnan(sc.terrain.at(kNan, 1.0).mu));
+  CHECK_TRUE(std::isnan(sc.terrain.at(1.0, kNan).fr));
+  DOUBLES_EQUAL(0.8, sc.terrain.at(kInf, kInf).mu, 1e-12);
+  DOUBLES_EQUAL(0.2, sc.terrain.at(-kInf, -kInf).mu, 1e-12);
 }
 
 TEST(ScenarioParser, NotANumberAndMissingFile) {

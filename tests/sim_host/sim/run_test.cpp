@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -17,6 +18,7 @@
 using namespace skid;
 
 namespace {
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -65,7 +67,7 @@ TEST(Run, DivergenceStopsWithTimeAndReason) {
 
 TEST(Run, NonFiniteStateIsReported) {
   sim::Scenario sc = builtin("paper-poly");
-  sc.initial_state[model::kVy] = NAN;
+  sc.initial_state[model::kVy] = kNan;
   auto ctrl = sim::make_controller(sc, control::ControllerKind::kDfl);
   const sim::RunResult r = sim::run_scenario(sc, sim::Mode::kFirmware, *ctrl, nullptr);
   CHECK_FALSE(r.completed);

@@ -1,6 +1,7 @@
 // The IOL controller's algebra: the gain structure (42) and the zero dynamics (43)/(46), the output
 // dynamics (26) against the vehicle model (4), the outer loop's v_d_dot against finite differences.
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <Eigen/LU>
@@ -16,6 +17,7 @@ using control::IolGains;
 using control::PointKinematics;
 
 namespace {
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 model::StateVector<double> state(double X, double Y, double th, double vx, double vy, double w) {
   model::StateVector<double> x;
@@ -184,7 +186,7 @@ TEST(IolStatus, DeterminantBelowThresholdIsReportedAndForcesZero) {
 
 TEST(IolStatus, NonFiniteStateGivesZeroForces) {
   const control::IolController<double> ctrl(control::ControllerModel<double>{}, IolGains<double>{});
-  const auto out = ctrl.evaluate(ref_at(1.0), state(0, 0, 0, NAN, 0, 0), control::ControllerStateVector<double>::Zero(), nullptr);
+  const auto out = ctrl.evaluate(ref_at(1.0), state(0, 0, 0, kNan, 0, 0), control::ControllerStateVector<double>::Zero(), nullptr);
   CHECK(out.status == control::ControlStatus::kNonFinite);
   DOUBLES_EQUAL(0.0, out.u.norm(), 0.0);
 }

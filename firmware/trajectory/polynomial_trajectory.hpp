@@ -49,6 +49,22 @@ PolynomialValue<S> evaluate_polynomial(const PolynomialCoefficients<S>& c, S t) 
   return {f, d1, S(2) * d2, S(6) * d3};
 }
 
+/// P(t) and P'(t) alone: the first two of evaluate_polynomial()'s recurrences, so the same f and df to the bit.
+template <class S>
+struct PolynomialSlope {
+  S f, df;
+};
+
+template <class S>
+PolynomialSlope<S> evaluate_polynomial_slope(const PolynomialCoefficients<S>& c, S t) {
+  S f = S(0), d1 = S(0);
+  for (int k = kMaxPolynomialDegree; k >= 0; --k) {
+    d1 = d1 * t + f;
+    f = f * t + c[static_cast<std::size_t>(k)];
+  }
+  return {f, d1};
+}
+
 template <class S>
 struct PolynomialConfig {
   /// cx_k [m/s^k]; default X = 3 t (section 4.2).
@@ -154,17 +170,12 @@ class PolynomialTrajectory final : public Trajectory<S> {
 
   const PolynomialConfig<S>& config() const { return config_; }
 
-  /// sample(t_s).p to the bit: P and P' by the same recurrences as evaluate_polynomial(), the heading's atan2
-  /// and its unwrapping as sample() does them.
+  /// sample(t_s).p to the bit: P and P' without the higher derivatives, the heading's atan2 and its unwrapping
+  /// as sample() does them.
   Eigen::Matrix<S, 3, 1> pose(S t_s) const override {
-    S x = S(0), dx = S(0), y = S(0), dy = S(0);
-    for (int k = kMaxPolynomialDegree; k >= 0; --k) {
-      dx = dx * t_s + x;
-      x = x * t_s + config_.x_coeffs[static_cast<std::size_t>(k)];
-      dy = dy * t_s + y;
-      y = y * t_s + config_.y_coeffs[static_cast<std::size_t>(k)];
-    }
-    return {x, y, table_.unwrap(heading_index(t_s), math::atan2(dy, dx))};
+    const PolynomialSlope<S> x = evaluate_polynomial_slope(config_.x_coeffs, t_s);
+    const PolynomialSlope<S> y = evaluate_polynomial_slope(config_.y_coeffs, t_s);
+    return {x.f, y.f, table_.unwrap(heading_index(t_s), math::atan2(y.df, x.df))};
   }
 
   ReferenceSample<S> sample(S t_s) const override {

@@ -35,13 +35,9 @@ void RobotPlant::applied_at(const State& x, model::WheelTorques<double>& applied
   model::side_forces_to_inputs(plant_.vehicle(), f, u[0], u[1]);
 }
 
-State RobotPlant::stage_derivative(const State& x) {
-  if (reuse_terms_) {
-    assert(x == x_);  // the span's first call (Dopri5Integrator::advance)
-    reuse_terms_ = false;
-  } else {
-    terms_ = plant_.terms_at(x);
-  }
+State RobotPlant::stage_derivative(const State& x, bool at_state) {
+  assert(!at_state || x == x_);  // at_state: the span's first call (Dopri5Integrator::advance)
+  if (!at_state) terms_ = plant_.terms_at(x);
   model::WheelTorques<double> applied;
   Input u;
   applied_at(x, applied, u);

@@ -74,10 +74,17 @@ class RobotPlant {
     } ctx{this, &on_step};
     // The span's first derivative is at x_, where the previous span's last one was (Dopri5Integrator::advance):
     // the inputs are new, the state terms are those.
-    reuse_terms_ = terms_of_state_;
+    struct Rhs {
+      RobotPlant* self;
+      bool at_state;  ///< the next call is at x_, whose state terms are in terms_
+    } rhs{this, terms_of_state_};
     const bool ok = dopri5_.advance(
-        [](void* p, const State& x, State& dxdt) { dxdt = static_cast<RobotPlant*>(p)->stage_derivative(x); }, this,
-        x_, period_s,
+        [](void* p, const State& x, State& dxdt) {
+          Rhs& r = *static_cast<Rhs*>(p);
+          dxdt = r.self->stage_derivative(x, r.at_state);
+          r.at_state = false;
+        },
+        &rhs, x_, period_s,
         [](void* p, double t_rel_s, double h_s, const State& x) {
           Ctx& c = *static_cast<Ctx*>(p);
           c.self->x_ = x;
@@ -98,8 +105,8 @@ class RobotPlant {
   void applied_at(const State& x, model::WheelTorques<double>& applied, Input& u) const;
   std::array<double, 4> wheel_speeds_at(const State& x) const;
   /// dx/dt at a stage state x of dopri5 with the motors' torques at x's wheel speeds (the envelope applied to the
-  /// held targets); x's state terms are kept in terms_, or taken from there when reuse_terms_ says x is x_.
-  State stage_derivative(const State& x);
+  /// held targets); x's state terms are kept in terms_, or taken from there when at_state (x is x_).
+  State stage_derivative(const State& x, bool at_state);
 
   Plant plant_;
   RobotPlantConfig config_;
@@ -110,7 +117,6 @@ class RobotPlant {
   Dopri5Integrator dopri5_;
   model::StateTerms<double> terms_{};  ///< of the last stage_derivative()
   bool terms_of_state_ = false;        ///< terms_ are x_'s (after a dopri5 span)
-  bool reuse_terms_ = false;           ///< the next stage_derivative() is at x_
 };
 
 }  // namespace skid::sim

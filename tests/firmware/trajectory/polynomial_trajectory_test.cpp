@@ -46,6 +46,8 @@ TEST(PolynomialTrajectory, EvaluationMatchesDirectSums) {
     DOUBLES_EQUAL(df, v.df, 1e-12);
     DOUBLES_EQUAL(ddf, v.ddf, 1e-11);
     DOUBLES_EQUAL(dddf, v.dddf, 1e-11);
+    const skid::trajectory::PolynomialSlope<double> s = skid::trajectory::evaluate_polynomial_slope(c, t);
+    CHECK_TRUE(s.f == v.f && s.df == v.df);  // the same recurrences: to the bit
   }
 }
 

@@ -7,12 +7,17 @@
 namespace skid::sim {
 namespace {
 
-double segment_distance_sq(const Eigen::Vector2d& z, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+/// The point of segment [a, b] nearest to z.
+Eigen::Vector2d segment_foot(const Eigen::Vector2d& z, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double len2 = ab.squaredNorm();
   double f = len2 > 0 ? (z - a).dot(ab) / len2 : 0.0;
   f = std::clamp(f, 0.0, 1.0);
-  return (a + f * ab - z).squaredNorm();
+  return a + f * ab;
+}
+
+double segment_distance_sq(const Eigen::Vector2d& z, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (segment_foot(z, a, b) - z).squaredNorm();
 }
 
 }  // namespace
@@ -36,6 +41,7 @@ ReferencePath::ReferencePath(const trajectory::AnyTrajectory<double>& traj, doub
   for (long long i = 0; i <= n; ++i) {
     const double t = t0_s + (t1_s - t0_s) * static_cast<double>(i) / static_cast<double>(n);
     points_.push_back(traj.pose(t).head<2>());
+    extent_m_ = std::max(extent_m_, points_.back().cwiseAbs().maxCoeff());
   }
   std::vector<Box> level;
   for (std::size_t s = 0; s + 1 < points_.size(); s += kFan) {
@@ -72,8 +78,14 @@ void ReferencePath::scan(std::size_t s0, std::size_t s1, const Eigen::Vector2d& 
 void ReferencePath::collect(int level, std::size_t i, const Eigen::Vector2d& c, double r2) const {
   if (level < 0) {
     for (std::size_t s = i * kFan; s < std::min(points_.size() - 1, (i + 1) * kFan); ++s) {
-      const double d2 = segment_distance_sq(c, points_[s], points_[s + 1]);
-      if (d2 <= r2) candidates_.push_back(Candidate{std::sqrt(d2), s});
+      const Eigen::Vector2d away = c - segment_foot(c, points_[s], points_[s + 1]);
+      const double d2 = away.squaredNorm();
+      if (!(d2 <= r2)) continue;
+      const double d_m = std::sqrt(d2);
+      // The gradient of the segment's distance at c, where its direction is sure (see Candidate).
+      const Eigen::Vector2d g = d_m >= gradient_min_m_ ? Eigen::Vector2d(away / d_m)
+                                                  : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+      candidates_.push_back(Candidate{d_m, g.x(), g.y(), s});
     }
     return;
   }
@@ -86,18 +98,26 @@ double ReferencePath::distance(const Eigen::Vector2d& z) const {
   if (points_.size() < 2) return points_.empty() ? 0.0 : (points_[0] - z).norm();
   double upper_sq = std::numeric_limits<double>::infinity();  // a bound on the nearest segment's squared distance
   if (!candidates_.empty()) {
-    // Nearest candidates first; once a candidate's lower bound |c - s| - |z - c| reaches the best so far, no
-    // later one can be nearer.
-    const double e_m = (z - candidate_centre_).norm();
+    // Nearest candidates first; once a candidate's lower bound |c - s| - |z - c| reaches the best distance so
+    // far, no later one can be nearer. Both bounds are compared as thresholds on |c - s| that move with the best.
+    const Eigen::Vector2d moved = z - candidate_centre_;
+    const double e_m = moved.norm();
+    const double tangent_slack_m = kSlackM + kGradientSlack * e_m;
     double best = std::numeric_limits<double>::infinity();
+    double break_at_m = best, skip_at_m = best;
     std::size_t best_segment = last_segment_;
     for (const Candidate& c : candidates_) {
-      const double lower_m = c.from_centre_m - e_m - kSlackM;
-      if (lower_m > 0 && lower_m * lower_m >= best) break;
+      if (c.from_centre_m >= break_at_m) break;
+      // This segment's own bound, its distance's tangent at the centre (the distance to a segment is convex):
+      // a point that moved along the path is no nearer to a segment beside it.
+      if (c.from_centre_m + c.gx * moved.x() + c.gy * moved.y() >= skip_at_m) continue;
       const double d2 = segment_distance_sq(z, points_[c.segment], points_[c.segment + 1]);
       if (d2 < best) {
         best = d2;
         best_segment = c.segment;
+        const double best_m = std::sqrt(best);
+        break_at_m = best_m + e_m + kSlackM;
+        skip_at_m = best_m + tangent_slack_m;
       }
     }
     const double nearest_m = std::sqrt(best);
@@ -121,6 +141,7 @@ double ReferencePath::distance(const Eigen::Vector2d& z) const {
                         kCandidateMarginFraction * upper_m;
   candidates_.clear();  // capacity: every segment (constructor), so collect() does not allocate
   const double reach_m = candidate_radius_m_ + kSlackM;
+  gradient_min_m_ = kGradientMinPerM * std::max(extent_m_, z.cwiseAbs().maxCoeff());
   collect(static_cast<int>(levels_.size()) - 1, 0, z, reach_m * reach_m);
   if (candidates_.empty()) return std::sqrt(upper_sq);  // z not finite: no distance compares
   std::sort(candidates_.begin(), candidates_.end(),

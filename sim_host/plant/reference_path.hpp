@@ -5,8 +5,10 @@
 //
 // A query is answered from candidates: the segments within a radius of an earlier query's point, nearest to it
 // first, which hold the nearest segment as long as the point stays near that centre (distance()); otherwise a
-// tree of bounding boxes collects the candidates of a new centre. Either way the answer is the minimum over every
-// segment.
+// tree of bounding boxes collects the candidates of a new centre. A candidate is measured only when its own
+// bound, the tangent of its distance at the centre, says it may be nearer than the best so far: a point that
+// moved along the path is no nearer to the segments beside its nearest. Either way the answer is the minimum over
+// every segment.
 #pragma once
 
 #include <vector>
@@ -42,8 +44,16 @@ class ReferencePath {
   static constexpr double kCandidateMarginFraction = 0.1;
   /// Slack on every bound [m]: more than the rounding of distances of points within 1e6 m.
   static constexpr double kSlackM = 1e-6;
+  /// A candidate's own lower bound at z is the tangent plane of its (convex) distance at the centre c:
+  /// d(z) >= d(c) + g . (z - c), g the unit vector from the segment's nearest point to c. With M the largest
+  /// coordinate magnitude of the path and of c (at least 1 m), the nearest point's rounding is under 1e-14 M, so
+  /// where d(c) >= kGradientMinPerM M it turns g by less than 1e-6 rad, which moves the bound by less than
+  /// kGradientSlack |z - c|. Elsewhere g is NaN: the bound compares false and the segment is measured.
+  static constexpr double kGradientMinPerM = 1e-8;
+  static constexpr double kGradientSlack = 1e-6;
   struct Candidate {
     double from_centre_m;  ///< the segment's distance to the centre
+    double gx, gy;         ///< the gradient of the segment's distance at the centre (NaN where not kept)
     std::size_t segment;
   };
   struct Box {
@@ -57,6 +67,8 @@ class ReferencePath {
   void collect(int level, std::size_t i, const Eigen::Vector2d& c, double r2) const;
 
   std::vector<Eigen::Vector2d> points_;
+  double extent_m_ = 1;  ///< the largest coordinate magnitude of the path, at least 1 m
+  mutable double gradient_min_m_ = 0;  ///< kGradientMinPerM M for the current centre
   /// levels_[0][i] bounds segments [i kFan, (i + 1) kFan], levels_[l][i] bounds boxes [i kFan, (i + 1) kFan] of
   /// level l - 1; the last level has at most kFan boxes.
   std::vector<std::vector<Box>> levels_;

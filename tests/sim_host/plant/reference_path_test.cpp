@@ -1,8 +1,9 @@
 // ReferencePath::distance (the path-distance metric) against a brute-force scan of every segment of the same
 // polyline, to the bit: for points along, near and far from the path in a random order and in the path's order,
 // and for points that move as a robot does (a small step per query: tracking with an offset, lagging behind,
-// driving far away and back), where the answer comes from the candidates of an earlier query. Neither the
-// candidates nor the pruning by bounding boxes may ever miss the nearest segment.
+// driving far away and back, crossing the path), where the answer comes from the candidates of an earlier query;
+// on the repository's paths and on one far from the origin. Neither the candidates, their own bounds nor the
+// pruning by bounding boxes may ever miss the nearest segment.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -29,10 +30,13 @@ double brute_force(const std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2
   return std::sqrt(best);
 }
 
-void check_scenario(const char* name) {
-  const sim::Scenario sc = sim::load_scenario(std::string(SKID_SOURCE_DIR "/scenarios/") + name + ".yaml");
+// The scenario's path, its spline waypoints (if any) moved by shift_x_m.
+void check_scenario(const char* name, double shift_x_m = 0) {
+  sim::Scenario sc = sim::load_scenario(std::string(SKID_SOURCE_DIR "/scenarios/") + name + ".yaml");
+  trajectory::SplineConfig<double>& spline = sc.robot.trajectory.spline;
+  for (int i = 0; i < spline.count; ++i) spline.waypoints[static_cast<std::size_t>(i)].x_m += shift_x_m;
   trajectory::AnyTrajectory<double> traj;
-  traj.init(sc.robot.trajectory);
+  CHECK_TRUE(traj.init(sc.robot.trajectory).ok());
   const double t1 = sc.robot.duration_s, step = 0.005;
   const sim::ReferencePath path(traj, 0.0, t1, step);
   const long long n = std::llround(t1 / step);
@@ -51,17 +55,20 @@ void check_scenario(const char* name) {
     CHECK_EQUAL(brute_force(pts, z), path.distance(z));
   }
 
-  // Moving points over the first 20 s at most, 2 ms of reference time per query: tracking with a slowly turning offset of up to 0.3 m, then
-  // lagging behind at 0.6 of the reference's pace 0.1 m off, then from the path out to 30 m away and back.
+  // Moving points over the first 20 s at most, 2 ms of reference time per query: tracking with a slowly turning
+  // offset of up to 0.3 m, then lagging behind at 0.6 of the reference's pace 0.1 m off, then from the path out
+  // to 30 m away and back, then crossing the path to and fro within 3 mm of it (where the candidates' tangent
+  // bounds are the nearest to their rounding).
   const double t_moving = std::min(t1, 20.0);
   const auto moving = [&](double t, int leg) -> Eigen::Vector2d {
     const Eigen::Vector2d on = traj.sample(leg == 1 ? 0.6 * t : t).p.head<2>();
     if (leg == 0) return on + Eigen::Vector2d(0.3 * std::sin(0.7 * t), 0.2 * std::cos(1.3 * t));
     if (leg == 1) return on + Eigen::Vector2d(0.1, -0.1);
+    if (leg == 3) return on + 0.003 * std::sin(9.0 * t) * Eigen::Vector2d(0.6, 0.8);
     const double out = 30.0 * std::sin(M_PI * t / t_moving);
     return on + Eigen::Vector2d(out, 0.5 * out);
   };
-  for (int leg = 0; leg < 3; ++leg)
+  for (int leg = 0; leg < 4; ++leg)
     for (double t = 0; t <= t_moving; t += 0.002) {
       const Eigen::Vector2d z = moving(t, leg);
       CHECK_EQUAL(brute_force(pts, z), path.distance(z));
@@ -83,3 +90,10 @@ TEST(ReferencePath, the_pruned_search_finds_the_nearest_segment_of_a_self_crossi
   check_scenario("paper-figure-eight");
 }
 TEST(ReferencePath, the_pruned_search_finds_the_nearest_segment_of_a_circle) { check_scenario("paper-circle-w1"); }
+TEST(ReferencePath, the_pruned_search_finds_the_nearest_segment_of_a_spline_through_waypoints) {
+  check_scenario("example-yard-loop");
+}
+// 2e5 m from the origin: the rounding of the nearest points is 1e4 times coarser.
+TEST(ReferencePath, the_pruned_search_finds_the_nearest_segment_of_a_path_far_from_the_origin) {
+  check_scenario("example-yard-loop", 2e5);
+}

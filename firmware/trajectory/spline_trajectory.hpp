@@ -244,19 +244,71 @@ class SplineTrajectory final : public Trajectory<S> {
     r.ddp.setZero();
     r.dddz.setZero();
     if (n_ < 2) return r;
-    const S t_first = t_[0];
-    const S t_last = t_[idx(n_ - 1)];
-    if (!(t_s >= t_first) || t_s > t_last) {
+    if (outside(t_s)) {
       // Constant-velocity continuation along the end tangent (t < t_0, t > t_{n-1}, or NaN -> start).
-      const bool after = t_s > t_last;
-      const math::Vec2<S> z = after ? math::Vec2<S>(z_end_ + v_end_ * (t_s - t_last))
-                                    : math::Vec2<S>(z_start_ + v_start_ * (t_s - t_first));
+      const bool after = t_s > t_[idx(n_ - 1)];
+      const math::Vec2<S> z = continued(t_s, after);
       const math::Vec2<S>& v = after ? v_end_ : v_start_;
       r.p << z(0), z(1), after ? table_.last() : table_.at(0);
       r.dp << v(0), v(1), S(0);
       return r;
     }
-    // Segment i with t_i <= t (binary search over the knots).
+    const int lo = segment_at(t_s);
+    const Segment& s = segments_[idx(lo)];
+    const S u = t_s - t_[idx(lo)];
+    const PathDerivatives<S> d = s.derivatives(u);
+    const TangentHeading<S> th = tangent_heading(d);
+    const math::Vec2<S> z = s.position(u);
+    r.p << z(0), z(1), table_.unwrap(heading_cell(lo, u), th.theta_raw_rad);
+    r.dp << d.dz(0), d.dz(1), th.dtheta_radps;
+    r.ddp << d.ddz(0), d.ddz(1), th.ddtheta_radps2;
+    r.dddz = d.dddz;
+    return r;
+  }
+
+  /// sample(t_s).p to the bit: the position and the velocity's atan2, unwrapped as sample() does, without the
+  /// higher derivatives and the turn rates.
+  Eigen::Matrix<S, 3, 1> pose(S t_s) const override {
+    if (n_ < 2) return Eigen::Matrix<S, 3, 1>::Zero();
+    if (outside(t_s)) {
+      const bool after = t_s > t_[idx(n_ - 1)];
+      const math::Vec2<S> z = continued(t_s, after);
+      return {z(0), z(1), after ? table_.last() : table_.at(0)};
+    }
+    const int lo = segment_at(t_s);
+    const Segment& s = segments_[idx(lo)];
+    const S u = t_s - t_[idx(lo)];
+    const math::Vec2<S> z = s.position(u);
+    const math::Vec2<S> dz = s.velocity(u);
+    return {z(0), z(1), table_.unwrap(heading_cell(lo, u), math::atan2(dz(1), dz(0)))};
+  }
+
+ private:
+  /// z(u) = a + b u + c u^2 + d u^3 on [t_i, t_{i+1}], u = t - t_i.
+  struct Segment {
+    math::Vec2<S> a, b, c, d;
+    math::Vec2<S> position(S u) const { return a + u * (b + u * (c + u * d)); }
+    math::Vec2<S> velocity(S u) const { return b + u * (S(2) * c + S(3) * u * d); }
+    PathDerivatives<S> derivatives(S u) const {
+      PathDerivatives<S> r;
+      r.dz = velocity(u);
+      r.ddz = S(2) * c + S(6) * u * d;
+      r.dddz = S(6) * d;
+      return r;
+    }
+  };
+
+  static constexpr std::size_t idx(int i) { return static_cast<std::size_t>(i); }
+
+  /// Before t_0, after t_{n-1} or NaN: the constant-velocity continuation.
+  bool outside(S t_s) const { return !(t_s >= t_[0]) || t_s > t_[idx(n_ - 1)]; }
+  /// The continuation's position, from the last waypoint (after) or the first.
+  math::Vec2<S> continued(S t_s, bool after) const {
+    return after ? math::Vec2<S>(z_end_ + v_end_ * (t_s - t_[idx(n_ - 1)]))
+                 : math::Vec2<S>(z_start_ + v_start_ * (t_s - t_[0]));
+  }
+  /// Segment i with t_i <= t_s (binary search over the knots; t_s within [t_0, t_{n-1}]).
+  int segment_at(S t_s) const {
     int lo = 0, hi = n_ - 1;
     while (hi - lo > 1) {
       const int mid = (lo + hi) / 2;
@@ -266,39 +318,18 @@ class SplineTrajectory final : public Trajectory<S> {
         hi = mid;
       }
     }
-    const Segment& s = segments_[idx(lo)];
-    const S u = t_s - t_[idx(lo)];
-    const PathDerivatives<S> d = s.derivatives(u);
-    const TangentHeading<S> th = tangent_heading(d);
+    return lo;
+  }
+  /// The heading table's entry nearest to u into segment lo.
+  int heading_cell(int lo, S u) const {
     const S cell = (t_[idx(lo + 1)] - t_[idx(lo)]) / static_cast<S>(kSplineHeadingCellsPerSegment);
     const S cells = u / cell;
     int j = cells >= static_cast<S>(kSplineHeadingCellsPerSegment)
                 ? kSplineHeadingCellsPerSegment
                 : (cells > S(0) ? static_cast<int>(cells + S(0.5)) : 0);
     if (j > kSplineHeadingCellsPerSegment) j = kSplineHeadingCellsPerSegment;
-    const math::Vec2<S> z = s.position(u);
-    r.p << z(0), z(1), table_.unwrap(lo * kSplineHeadingCellsPerSegment + j, th.theta_raw_rad);
-    r.dp << d.dz(0), d.dz(1), th.dtheta_radps;
-    r.ddp << d.ddz(0), d.ddz(1), th.ddtheta_radps2;
-    r.dddz = d.dddz;
-    return r;
+    return lo * kSplineHeadingCellsPerSegment + j;
   }
-
- private:
-  /// z(u) = a + b u + c u^2 + d u^3 on [t_i, t_{i+1}], u = t - t_i.
-  struct Segment {
-    math::Vec2<S> a, b, c, d;
-    math::Vec2<S> position(S u) const { return a + u * (b + u * (c + u * d)); }
-    PathDerivatives<S> derivatives(S u) const {
-      PathDerivatives<S> r;
-      r.dz = b + u * (S(2) * c + S(3) * u * d);
-      r.ddz = S(2) * c + S(6) * u * d;
-      r.dddz = S(6) * d;
-      return r;
-    }
-  };
-
-  static constexpr std::size_t idx(int i) { return static_cast<std::size_t>(i); }
 
   int n_ = 0;
   std::array<S, kMaxWaypoints> t_{};

@@ -187,6 +187,33 @@ TEST(SplineTrajectory, LoopHeadingIsContinuousOutOfOrder) {
   }
 }
 
+// pose() is sample().p to the bit (the simulation's tracking error uses it at every plant step): on the loop
+// whose heading unwraps over two turns, the cubic and the zigzag, before the first waypoint, on and between the
+// knots, and after the last; and NaN (the start's continuation) and an empty trajectory.
+TEST(SplineTrajectory, PoseIsTheSamplesPoseBitForBit) {
+  SplineTrajectory<double> loop, cubic, zigzag;
+  CHECK_TRUE(loop.init(loop_config()).ok());
+  CHECK_TRUE(cubic.init(cubic_config()).ok());
+  CHECK_TRUE(zigzag.init(zigzag_config()).ok());
+  const auto same = [](const SplineTrajectory<double>& s, double t) {
+    const Eigen::Vector3d p = s.sample(t).p;
+    const Eigen::Vector3d q = s.pose(t);
+    for (int i = 0; i < 3; ++i) CHECK_TRUE(p(i) == q(i) || (std::isnan(p(i)) && std::isnan(q(i))));
+  };
+  int compared = 0;
+  for (const SplineTrajectory<double>* s : {&loop, &cubic, &zigzag}) {
+    for (double t = -2.0; t <= 15.0; t += 0.0031) {
+      same(*s, t);
+      ++compared;
+    }
+    for (const double t : {0.0, 0.5, 0.7, 1.0, 1.1, 2.5, 3.0, 4.5, 4.6, 6.0, 12.0}) same(*s, t);
+    same(*s, std::numeric_limits<double>::quiet_NaN());
+  }
+  CHECK(compared > 15000);
+  const SplineTrajectory<double> empty;
+  CHECK_TRUE(empty.pose(1.0) == empty.sample(1.0).p);
+}
+
 // Beyond the last waypoint (and before the first): constant velocity along the end tangent.
 TEST(SplineTrajectory, ContinuesAtConstantVelocityOutsideTheWaypoints) {
   SplineTrajectory<double> s;

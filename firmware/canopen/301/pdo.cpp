@@ -1,5 +1,8 @@
 #include "canopen/301/pdo.hpp"
 
+#include <bit>
+#include <cstring>
+
 #include "canopen/301/cob_id.hpp"
 
 namespace skid::canopen {
@@ -14,10 +17,18 @@ bool PdoMapping::valid() const { return pdo_layout(*this).valid; }
 
 namespace {
 
+// The 8 data bytes as one word, byte 0 least significant (CiA 301 numbers are little-endian): one load and,
+// on a big-endian target, a byte swap.
 std::uint64_t payload_of(const hal::CanFrame& f) {
   std::uint64_t p = 0;
-  for (int i = 7; i >= 0; --i) p = (p << 8) | f.data[i];
+  std::memcpy(&p, f.data, sizeof p);
+  if constexpr (std::endian::native == std::endian::big) p = __builtin_bswap64(p);
   return p;
+}
+
+void set_payload(hal::CanFrame& f, std::uint64_t p) {
+  if constexpr (std::endian::native == std::endian::big) p = __builtin_bswap64(p);
+  std::memcpy(f.data, &p, sizeof p);
 }
 
 }  // namespace
@@ -28,7 +39,7 @@ bool encode_pdo(const PdoLayout& layout, const std::uint64_t* values, std::uint3
   for (int i = 0; i < layout.count; ++i) payload |= (values[i] & layout.mask[i]) << layout.offset[i];
   out = hal::CanFrame::standard(cob, layout.dlc);
   // the fields end within dlc bytes (pdo_layout), so the bytes beyond them come out 0
-  for (int i = 0; i < 8; ++i) out.data[i] = static_cast<std::uint8_t>(payload >> (8 * i));
+  set_payload(out, payload);
   return true;
 }
 

@@ -69,6 +69,15 @@ TangentHeading<S> tangent_heading(const PathDerivatives<S>& d) {
   return {math::atan2(yd, xd), rate, accel};
 }
 
+/// The cell boundary 0..last nearest to a point `cells` cell lengths into a table's span: 0 before the span (and
+/// for NaN), `last` at or beyond its end.
+template <class S>
+int nearest_cell_boundary(S cells, int last) {
+  if (cells >= static_cast<S>(last)) return last;
+  if (cells > S(0)) return static_cast<int>(cells + S(0.5));
+  return 0;
+}
+
 /// Fixed-capacity table of unwrapped headings, one per cell boundary.
 template <class S, int N>
 class HeadingTable {

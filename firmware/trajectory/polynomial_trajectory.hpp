@@ -196,12 +196,7 @@ class PolynomialTrajectory final : public Trajectory<S> {
 
  private:
   /// The nearest table entry; t < 0 maps to entry 0, t beyond the horizon to the last entry.
-  int heading_index(S t_s) const {
-    const S cells = t_s / cell_s_;
-    if (cells >= static_cast<S>(kPolynomialHeadingCells)) return kPolynomialHeadingCells;
-    if (cells > S(0)) return static_cast<int>(cells + S(0.5));
-    return 0;
-  }
+  int heading_index(S t_s) const { return nearest_cell_boundary(t_s / cell_s_, kPolynomialHeadingCells); }
 
   PolynomialConfig<S> config_{};
   HeadingTable<S, kPolynomialHeadingCells + 1> table_{};

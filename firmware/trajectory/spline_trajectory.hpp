@@ -323,12 +323,7 @@ class SplineTrajectory final : public Trajectory<S> {
   /// The heading table's entry nearest to u into segment lo.
   int heading_cell(int lo, S u) const {
     const S cell = (t_[idx(lo + 1)] - t_[idx(lo)]) / static_cast<S>(kSplineHeadingCellsPerSegment);
-    const S cells = u / cell;
-    int j = cells >= static_cast<S>(kSplineHeadingCellsPerSegment)
-                ? kSplineHeadingCellsPerSegment
-                : (cells > S(0) ? static_cast<int>(cells + S(0.5)) : 0);
-    if (j > kSplineHeadingCellsPerSegment) j = kSplineHeadingCellsPerSegment;
-    return lo * kSplineHeadingCellsPerSegment + j;
+    return lo * kSplineHeadingCellsPerSegment + nearest_cell_boundary(u / cell, kSplineHeadingCellsPerSegment);
   }
 
   int n_ = 0;

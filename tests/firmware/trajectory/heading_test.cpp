@@ -57,3 +57,17 @@ TEST(Heading, TableUnwrapsNearestEntryAndClampsIndex) {
   DOUBLES_EQUAL(6.4 + 2 * skid::math::pi<double>(), table.unwrap(7, raw), 1e-12);  // clamped to entry 2
   DOUBLES_EQUAL(6.4 - 2 * skid::math::pi<double>(), table.unwrap(-3, raw), 1e-12);  // clamped to entry 0
 }
+
+// The nearest cell boundary: rounding half up inside the span, 0 before it and for NaN, the last at or beyond it.
+TEST(Heading, NearestCellBoundaryRoundsInsideAndClampsOutside) {
+  using skid::trajectory::nearest_cell_boundary;
+  LONGS_EQUAL(0, nearest_cell_boundary(-2.5, 16));
+  LONGS_EQUAL(0, nearest_cell_boundary(std::nan(""), 16));
+  LONGS_EQUAL(0, nearest_cell_boundary(0.0, 16));
+  LONGS_EQUAL(0, nearest_cell_boundary(0.49, 16));
+  LONGS_EQUAL(1, nearest_cell_boundary(0.5, 16));
+  LONGS_EQUAL(2, nearest_cell_boundary(2.4, 16));
+  LONGS_EQUAL(16, nearest_cell_boundary(15.6, 16));
+  LONGS_EQUAL(16, nearest_cell_boundary(16.0, 16));
+  LONGS_EQUAL(16, nearest_cell_boundary(1e9, 16));
+}

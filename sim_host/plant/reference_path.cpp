@@ -75,7 +75,8 @@ void ReferencePath::scan(std::size_t s0, std::size_t s1, const Eigen::Vector2d& 
   }
 }
 
-void ReferencePath::collect(int level, std::size_t i, const Eigen::Vector2d& c, double r2) const {
+void ReferencePath::collect(int level, std::size_t i, const Eigen::Vector2d& c, double r2,
+                            double gradient_min_m) const {
   if (level < 0) {
     for (std::size_t s = i * kFan; s < std::min(points_.size() - 1, (i + 1) * kFan); ++s) {
       const Eigen::Vector2d away = c - segment_foot(c, points_[s], points_[s + 1]);
@@ -83,7 +84,7 @@ void ReferencePath::collect(int level, std::size_t i, const Eigen::Vector2d& c, 
       if (!(d2 <= r2)) continue;
       const double d_m = std::sqrt(d2);
       // The gradient of the segment's distance at c, where its direction is sure (see Candidate).
-      const Eigen::Vector2d g = d_m >= gradient_min_m_ ? Eigen::Vector2d(away / d_m)
+      const Eigen::Vector2d g = d_m >= gradient_min_m ? Eigen::Vector2d(away / d_m)
                                                   : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
       candidates_.push_back(Candidate{d_m, g.x(), g.y(), s});
     }
@@ -91,7 +92,7 @@ void ReferencePath::collect(int level, std::size_t i, const Eigen::Vector2d& c, 
   }
   const std::vector<Box>& boxes = levels_[static_cast<std::size_t>(level)];
   for (std::size_t b = i * kFan; b < std::min(boxes.size(), (i + 1) * kFan); ++b)
-    if (boxes[b].distance_sq(c) <= r2) collect(level - 1, b, c, r2);
+    if (boxes[b].distance_sq(c) <= r2) collect(level - 1, b, c, r2, gradient_min_m);
 }
 
 double ReferencePath::distance(const Eigen::Vector2d& z) const {
@@ -120,13 +121,10 @@ double ReferencePath::distance(const Eigen::Vector2d& z) const {
         skip_at_m = best_m + tangent_slack_m;
       }
     }
-    const double nearest_m = std::sqrt(best);
-    if (nearest_m + e_m + kSlackM <= candidate_radius_m_) {
-      last_segment_ = best_segment;
-      return nearest_m;
-    }
-    upper_sq = best;
     last_segment_ = best_segment;
+    const double nearest_m = std::sqrt(best);
+    if (nearest_m + e_m + kSlackM <= candidate_radius_m_) return nearest_m;
+    upper_sq = best;
   }
   // A new centre at z. The nearest segment is no farther than any segment's distance, the previous answer's
   // neighbourhood's or (above) the candidates': every segment within that bound plus the margin is collected,
@@ -141,8 +139,8 @@ double ReferencePath::distance(const Eigen::Vector2d& z) const {
                         kCandidateMarginFraction * upper_m;
   candidates_.clear();  // capacity: every segment (constructor), so collect() does not allocate
   const double reach_m = candidate_radius_m_ + kSlackM;
-  gradient_min_m_ = kGradientMinPerM * std::max(extent_m_, z.cwiseAbs().maxCoeff());
-  collect(static_cast<int>(levels_.size()) - 1, 0, z, reach_m * reach_m);
+  collect(static_cast<int>(levels_.size()) - 1, 0, z, reach_m * reach_m,
+          kGradientMinPerM * std::max(extent_m_, z.cwiseAbs().maxCoeff()));
   if (candidates_.empty()) return std::sqrt(upper_sq);  // z not finite: no distance compares
   std::sort(candidates_.begin(), candidates_.end(),
             [](const Candidate& a, const Candidate& b) { return a.from_centre_m < b.from_centre_m; });

@@ -63,12 +63,12 @@ class ReferencePath {
   };
   void scan(std::size_t s0, std::size_t s1, const Eigen::Vector2d& z, double& best, std::size_t& best_segment) const;
   /// Appends to candidates_ every segment under node i of level + 1 within sqrt(r2) of c (level -1: the
-  /// segments of leaf i; the top level's boxes are the children of node 0), skipping every box farther.
-  void collect(int level, std::size_t i, const Eigen::Vector2d& c, double r2) const;
+  /// segments of leaf i; the top level's boxes are the children of node 0), skipping every box farther; each
+  /// with its gradient where its distance is at least gradient_min_m (kGradientMinPerM M).
+  void collect(int level, std::size_t i, const Eigen::Vector2d& c, double r2, double gradient_min_m) const;
 
   std::vector<Eigen::Vector2d> points_;
   double extent_m_ = 1;  ///< the largest coordinate magnitude of the path, at least 1 m
-  mutable double gradient_min_m_ = 0;  ///< kGradientMinPerM M for the current centre
   /// levels_[0][i] bounds segments [i kFan, (i + 1) kFan], levels_[l][i] bounds boxes [i kFan, (i + 1) kFan] of
   /// level l - 1; the last level has at most kFan boxes.
   std::vector<std::vector<Box>> levels_;

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include <nlopt.hpp>
 
@@ -41,7 +42,8 @@ double value_of(const Scenario& sc, const std::string& key) {
 }
 
 double to_value(const TuneKey& k, double u) {
-  u = std::clamp(u, 0.0, 1.0);
+  if (!(u > 0.0)) return k.lo;  // the ends exactly (exp(log(hi)) may round off hi)
+  if (!(u < 1.0)) return k.hi;
   if (k.log) return std::exp(std::log(k.lo) + u * (std::log(k.hi) - std::log(k.lo)));
   return k.lo + u * (k.hi - k.lo);
 }
@@ -57,6 +59,25 @@ const char* kDflKeys[] = {"Kp[0][0]", "Kp[1][1]", "Kv[0][0]", "Kv[1][1]", "Ka[0]
 const char* kBacksteppingKeys[] = {"k1", "k2", "k3", "k4", "k6"};
 
 }  // namespace
+
+UnitCube::UnitCube(std::vector<TuneKey> keys, const std::vector<double>& hand) : keys_(std::move(keys)) {
+  for (std::size_t i = 0; i < keys_.size(); ++i) {
+    hand_u_.push_back(to_unit(keys_[i], hand[i]));
+    hand_v_.push_back(std::clamp(hand[i], keys_[i].lo, keys_[i].hi));
+  }
+}
+
+std::vector<double> UnitCube::unit(const std::vector<double>& values) const {
+  std::vector<double> u(keys_.size());
+  for (std::size_t i = 0; i < u.size(); ++i) u[i] = to_unit(keys_[i], values[i]);
+  return u;
+}
+
+std::vector<double> UnitCube::values(const std::vector<double>& u) const {
+  std::vector<double> v(keys_.size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = u[i] == hand_u_[i] ? hand_v_[i] : to_value(keys_[i], u[i]);
+  return v;
+}
 
 std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind kind) {
   std::vector<const char*> names;
@@ -195,13 +216,13 @@ namespace {
 
 class Objective {
  public:
-  Objective(const TuneSpec& spec, const std::vector<ScenarioCost>& own)
-      : spec_(spec), own_(own), progress_(static_cast<std::size_t>(spec.evals), spec.progress, "skid-sim tune", "evaluations") {}
+  Objective(const TuneSpec& spec, const std::vector<ScenarioCost>& own, const UnitCube& cube)
+      : spec_(spec), own_(own), cube_(cube),
+        progress_(static_cast<std::size_t>(spec.evals), spec.progress, "skid-sim tune", "evaluations") {}
 
   /// The joint cost at the unit point u; records the best.
   double operator()(const std::vector<double>& u) {
-    std::vector<double> v(u.size());
-    for (std::size_t i = 0; i < u.size(); ++i) v[i] = to_value(spec_.keys[i], u[i]);
+    const std::vector<double> v = cube_.values(u);
     std::vector<ScenarioCost> terms = evaluate(v);
     const double J = joint_cost(terms, spec_.joint, own_);
     ++count_;
@@ -268,6 +289,7 @@ class Objective {
  private:
   const TuneSpec& spec_;
   const std::vector<ScenarioCost>& own_;
+  const UnitCube& cube_;
   ProgressBar progress_;
   int count_ = 0;
   double best_cost_ = 0;
@@ -306,9 +328,9 @@ TuneResult tune(const TuneSpec& spec) {
   const std::size_t n = spec.keys.size();
   TuneResult res;
   for (const TuneKey& k : spec.keys) res.hand.push_back(value_of(spec.scenarios.front(), k.key));
-  std::vector<double> u(n);
-  for (std::size_t i = 0; i < n; ++i) u[i] = to_unit(spec.keys[i], res.hand[i]);
-  Objective obj(spec, res.own_terms);
+  const UnitCube cube(spec.keys, res.hand);
+  const std::vector<double> u = cube.unit(res.hand);
+  Objective obj(spec, res.own_terms, cube);
   // Each scenario with its own gains (the ratio's references), then the hand-set gains (the first scenario's,
   // clipped into the boxes): the reference cost, and a member of the population.
   if (is_ratio(spec.joint)) res.own_terms = obj.evaluate({}, false);
@@ -320,8 +342,7 @@ TuneResult tune(const TuneSpec& spec) {
   std::vector<double> ug = u;
   run_stage(nlopt::GN_CRS2_LM, ug, global, obj, 0);
   res.global_evaluations = obj.count();
-  std::vector<double> ul(n);
-  for (std::size_t i = 0; i < n; ++i) ul[i] = to_unit(spec.keys[i], obj.best()[i]);
+  std::vector<double> ul = cube.unit(obj.best());
   run_stage(n >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, ul, spec.evals - obj.count(), obj, 0.05);
   res.evaluations = obj.count();
   if (obj.best_cost() < res.hand_cost) {

@@ -83,6 +83,23 @@ struct TuneResult {
   control::ControllersConfig<double> tuned;  ///< the first scenario's controllers with the tuned values
 };
 
+/// The map between the search's unit cube [0, 1]^n and the keys' boxes: per key lo + u (hi - lo), or lo (hi / lo)^u
+/// for a log box. The ends map to lo and hi exactly, and the hand-set point's coordinates (unit(hand)) map back to
+/// the hand-set values themselves, clipped into their boxes: a gain the search leaves where it was stays as the file
+/// wrote it, not its round trip through the logarithms (4 -> 3.999999999999999).
+class UnitCube {
+ public:
+  UnitCube(std::vector<TuneKey> keys, const std::vector<double>& hand);
+  /// The point of the cube for the keys' values (each clipped into [0, 1]).
+  std::vector<double> unit(const std::vector<double>& values) const;
+  /// The keys' values at a point of the cube (each coordinate clipped into [0, 1]).
+  std::vector<double> values(const std::vector<double>& u) const;
+
+ private:
+  std::vector<TuneKey> keys_;
+  std::vector<double> hand_u_, hand_v_;  ///< the hand-set point in the cube and in the boxes
+};
+
 /// The default keys of a controller and their boxes: the gains of its table (IOL: the diagonals of Kp and K0,
 /// k12, alpha1; DFL: the diagonals of Kp, Kv, Ka; backstepping: k1, k2, k3, k4, k6), each box the decade on either
 /// side of the scenario's value within the table's interval ([v / 10, 10 v]; k12: [-10 |v|, 10 |v|]).

@@ -1,6 +1,7 @@
 // skid-sim tune: on a short firmware-mode scenario a small budget lowers the cost below the hand-set gains'; the
 // gains file it writes, read back over the scenario, gives the reported cost exactly; the same seed gives the same
-// gains; the boxes follow the parameter tables; a gains file changes only the keys it gives; the repository's tuned
+// gains; the boxes follow the parameter tables; the unit cube maps its ends and the hand-set point to the boxes'
+// ends and the hand-set values exactly; a gains file changes only the keys it gives; the repository's tuned
 // gains files (scenarios/tuned) still give the RMS their headers report.
 #include <cmath>
 #include <cstdio>
@@ -123,6 +124,40 @@ TEST(Tune, BoxesComeFromTheTables) {
                sim::parse_box("controllers.dfl.Kp[0][0]=1:2", sc, control::ControllerKind::kIol, k).c_str());
   STRCMP_EQUAL("--box controllers.iol.alpha1: LO must be <= HI (got '3:1')",
                sim::parse_box("controllers.iol.alpha1=3:1", sc, control::ControllerKind::kIol, k).c_str());
+}
+
+TEST(Tune, TheUnitCubeGivesTheEndsAndTheHandSetValuesExactly) {
+  // The atrv2 gains in their default boxes; 4 in [0.4, 40] is one whose round trip through the logarithms is an
+  // ulp off (3.999999999999999), 27 in [2.7, 270] one whose upper end is (270.00000000000006).
+  const std::vector<sim::TuneKey> keys = {{"a", 0.4, 40, true}, {"b", 2.7, 270, true}, {"c", 0.0005, 0.05, true},
+                                          {"d", -100, 100, false}, {"e", 1.5, 150, true}};
+  const std::vector<double> hand = {4, 27, 0.005, -10, 15};
+  const sim::UnitCube cube(keys, hand);
+  const std::vector<double> u = cube.unit(hand);
+  const std::vector<double> back = cube.values(u);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    DOUBLES_EQUAL(hand[i], back[i], 0);
+    CHECK_TRUE(u[i] > 0 && u[i] < 1);
+  }
+  const std::vector<double> lo = cube.values(std::vector<double>(keys.size(), 0.0));
+  const std::vector<double> hi = cube.values(std::vector<double>(keys.size(), 1.0));
+  const std::vector<double> out = cube.values(std::vector<double>(keys.size(), 7.0));  // clipped to the upper end
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    DOUBLES_EQUAL(keys[i].lo, lo[i], 0);
+    DOUBLES_EQUAL(keys[i].hi, hi[i], 0);
+    DOUBLES_EQUAL(keys[i].hi, out[i], 0);
+  }
+  // Inside: the log map is lo (hi / lo)^u, the linear one lo + u (hi - lo).
+  std::vector<double> mid = u;
+  mid[0] = 0.25;
+  mid[3] = 0.25;
+  const std::vector<double> v = cube.values(mid);
+  DOUBLES_EQUAL(0.4 * std::pow(100.0, 0.25), v[0], 1e-12);
+  DOUBLES_EQUAL(-50, v[3], 1e-12);
+  DOUBLES_EQUAL(27, v[1], 0);
+  // A hand-set value outside its box comes back clipped into it.
+  const sim::UnitCube outside({{"a", 0.4, 40, true}}, {55});
+  DOUBLES_EQUAL(40, outside.values(outside.unit({55})).front(), 0);
 }
 
 TEST(Tune, GainsFileChangesOnlyTheKeysItGives) {

@@ -1,4 +1,4 @@
-# command: skid-sim tune scenarios/atrv2-yard-ice.yaml --controller iol --mode firmware --evals 100 --seed 1 --threads 1 --quiet --out scenarios/tuned/atrv2-yard-ice.iol.yaml
+# command: skid-sim tune scenarios/atrv2-yard-ice.yaml --controller iol --mode firmware --evals 100 --seed 1 --quiet --out scenarios/tuned/atrv2-yard-ice.iol.yaml
 # cost: mean over the scenarios; hand-set 0.12824, tuned 0.117037 (100 evaluations, 60 in the global stage)
 # atrv2-yard-ice: RMS |p~_xy| hand-set 0.124582 m, tuned 0.110703 m (0.888596 x); cost 0.12824 -> 0.117037
 # controllers.iol.Kp[0][0]: 4 -> 16.2132 in [0.4, 40] (log)
@@ -21,3 +21,9 @@ controllers:
     kinematics: paper
     correction_limit_mps: 1
     correction_limit_radps: 1
+    gamma_fr: 0
+    gamma_mu: 0
+    fr_min: 0.005
+    fr_max: 1
+    mu_min: 0.05
+    mu_max: 3

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <random>
 #include <thread>
 
 #include "config/param_table.hpp"
+#include "config_file/param_text.hpp"
 #include "sim/controller_factory.hpp"
 #include "sim/run.hpp"
 #include "sweep/progress_bar.hpp"
@@ -31,12 +31,6 @@ bool parse_number(const std::string& s, double& v) {
   char* end = nullptr;
   v = std::strtod(s.c_str(), &end);
   return end == s.c_str() + s.size() && std::isfinite(v);
-}
-
-std::string fmt17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 void apply(Scenario& sc, const std::vector<VaryRange>& ranges, const std::vector<double>& values) {
@@ -138,7 +132,9 @@ SweepMeta sweep_meta(const SweepSpec& spec) {
   for (std::size_t i = 0; i < spec.controllers.size(); ++i)
     cmd += std::string(i ? "," : "") + control::to_string(spec.controllers[i]);
   for (const auto& r : spec.ranges) {
-    cmd += " --vary " + r.key + "=" + fmt17(r.lo) + ":" + fmt17(r.hi);
+    // The shortest text that reads back as the bound: the replay command gives the same draws (0.05, not
+    // 0.050000000000000003).
+    cmd += " --vary " + r.key + "=" + config_file::format_number(r.lo) + ":" + config_file::format_number(r.hi);
     m.keys.push_back(r.key);
   }
   cmd += " --runs " + std::to_string(spec.runs) + " --seed " + std::to_string(spec.seed) + " --mode " + to_string(spec.mode);

@@ -1,5 +1,5 @@
 // The sweep's draws and runs: the values of run i depend on (seed, i) alone and lie in their ranges; the
-// controllers' keys are refused with the reason; the relative range; the same rows on 1 and 2 threads, for a shard
+// controllers' keys are refused with the reason; the relative range; the replay command's bounds; the same rows on 1 and 2 threads, for a shard
 // and for one run alone; a drawn plant mass reaches the plant.
 #include <cmath>
 #include <set>
@@ -107,6 +107,19 @@ TEST(Sweep, rows_are_the_same_on_any_thread_count_in_a_shard_and_alone) {
   const std::vector<SweepRow> alone = run_sweep(sc, spec);
   CHECK_EQUAL(sweep_csv(meta, {one[8], one[9]}), sweep_csv(meta, alone));
   CHECK_EQUAL(4u, alone[0].run);
+}
+
+TEST(Sweep, the_replay_command_gives_the_bounds_as_the_shortest_exact_text) {
+  SweepSpec spec;
+  spec.scenario_file = "s.yaml";
+  spec.controllers = {control::ControllerKind::kDfl};
+  spec.ranges = {{"terrain.fr", 0.05, 0.2}, {"plant.vehicle.mass_kg", 0.8 * 116, 1.2 * 116}};
+  spec.runs = 1000;
+  spec.seed = 1;
+  // 0.8 * 116 is 92.800000000000011 as a double, not 92.8: its shortest exact text keeps the digits it needs.
+  CHECK_EQUAL(std::string("skid-sim sweep s.yaml --controller dfl --vary terrain.fr=0.05:0.2 --vary "
+                          "plant.vehicle.mass_kg=92.80000000000001:139.2 --runs 1000 --seed 1 --mode firmware"),
+              sweep_meta(spec).lines.front());
 }
 
 TEST(Sweep, a_drawn_plant_mass_changes_the_run) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -240,6 +241,7 @@ GainReport check_gains(const Scenario& sc, const GainCheckOptions& options) {
   r.scenario = sc.robot.name;
   r.step_s = options.step_s;
   r.window_s = options.window_s;
+  r.min_phi_mean = options.min_phi_mean;
   r.duration_s = sc.robot.duration_s;
   r.period_s = 1.0 / sc.robot.timing.rate_hz;
   r.delay_periods = sc.robot.timing.actuation_delay_periods;
@@ -297,7 +299,8 @@ GainReport check_gains(const Scenario& sc, const GainCheckOptions& options) {
     p.eta_rate_mean = eta_mean[i];
     if (p.K_condition > options.max_condition) p.reasons |= bit(GainReason::kGainRank);
     if (!(std::fabs(r.bracket) > options.det_margin * g.det_min)) p.reasons |= bit(GainReason::kDeterminant);
-    if (p.phi_mean < options.min_phi_mean) p.reasons |= bit(GainReason::kExcitation);
+    if (p.phi_mean < options.min_phi_mean && p.eta_rate_mean > -options.min_phi_mean)
+      p.reasons |= bit(GainReason::kExcitation);
     if (p.eta_rate_mean > 0) p.reasons |= bit(GainReason::kInternal);
     if (!(p.closed_loop_max_re <= options.max_growth_per_s)) p.reasons |= bit(GainReason::kClosedLoop);
     if (!(p.sampled_radius <= std::exp(options.max_growth_per_s * T))) p.reasons |= bit(GainReason::kSampledLoop);
@@ -335,8 +338,9 @@ std::string describe(const GainStretch& s, const GainReport& r) {
       break;
     case GainReason::kExcitation:
       std::snprintf(buf, sizeof buf,
-                    "phi of (43) not exciting: mean %.3g 1/s over %.3g s (alpha1 omega_d^2 + alpha2 v_xd^2)", -s.worst,
-                    r.window_s);
+                    "phi of (43) not exciting and eta not damped by the friction: mean phi %.3g 1/s over %.3g s "
+                    "(alpha1 omega_d^2 + alpha2 v_xd^2)",
+                    -s.worst, r.window_s);
       break;
     case GainReason::kInternal:
       std::snprintf(buf, sizeof buf, "internal dynamics eta = e3 grow: mean rate %+.3g 1/s over %.3g s", s.worst,
@@ -397,6 +401,19 @@ std::string GainReport::text() const {
                   "phi of (43): min %.4g 1/s at t = %.2f s; smallest mean over %.3g s %.4g 1/s from t = %.2f s\n",
                   pmin.phi, pmin.t_s, window_s, pmean.phi_mean, pmean.t_s);
     s += buf;
+    if (pmean.phi_mean < min_phi_mean) {
+      // Where (43) is short of min_phi_mean, whether the friction's slope damps eta instead (then not flagged).
+      double a_worst = -std::numeric_limits<double>::infinity();
+      for (const GainPoint& p : points)
+        if (p.phi_mean < min_phi_mean) a_worst = std::max(a_worst, p.eta_rate_mean);
+      std::snprintf(buf, sizeof buf,
+                    "  (43) is short of %.3g 1/s there; where it is, the largest mean of a over %.3g s is %+.4g 1/s "
+                    "(%s)\n",
+                    min_phi_mean, window_s, a_worst,
+                    a_worst <= -min_phi_mean ? "the friction's lateral slope damps eta: not flagged"
+                                             : "eta damped by neither: flagged");
+      s += buf;
+    }
     std::snprintf(buf, sizeof buf,
                   "internal dynamics d eta/dt = a eta: largest a %+.4g 1/s at t = %.2f s; largest mean over %.3g s "
                   "%+.4g 1/s from t = %.2f s\n",

@@ -7,7 +7,10 @@
 //     so that y = K e of (22) is an output of all of e's directions the inputs act on), and the constant K G of
 //     (24) with the bracket of (27) against controllers.iol.det_min;
 //   - phi(t) = alpha1 omega_d^2 + alpha2 v_xd^2 of (43): its minimum, where, and its mean over a sliding window
-//     (the persistency of excitation Proposition 1 assumes);
+//     (the persistency of excitation Proposition 1 assumes). A window short of it is flagged only where the
+//     internal dynamics below are not damped either: the paper's proof damps eta by phi alone, but the friction's
+//     lateral slope in (33) damps it too (about -mu g beta = -880 1/s on a straight stretch, where phi of alpha1
+//     omega_d^2 vanishes), and a design that tracks on it has its margin there;
 //   - the internal dynamics eta = e3 of (28)-(35) linearised about eta = 0 on the zero-dynamics manifold y = 0:
 //     d eta/dt = a(t) eta with a = -phi - (dF_y/de . (c11, c21, 1)) / m, c11 = alpha1 omega_d, c21 = alpha2 v_xd
 //     (H^-1 of (31)-(32) with (42)); the paper's -phi of (46) is a without the friction's slope;
@@ -38,7 +41,7 @@ namespace skid::sim {
 enum class GainReason : std::uint8_t {
   kGainRank = 0,      ///< K(t) of (23) nearly rank-deficient (condition above the limit)
   kDeterminant,       ///< the bracket of (27) within the margin of det_min
-  kExcitation,        ///< phi of (43) not exciting over the window
+  kExcitation,        ///< phi of (43) not exciting over the window, and eta not damped by the friction either
   kInternal,          ///< the linearised internal dynamics grow over the window
   kClosedLoop,        ///< the continuous closed loop linearised along the reference is unstable
   kSampledLoop,       ///< the sampled closed loop's one-period map has spectral radius > 1
@@ -50,7 +53,9 @@ const char* to_string(GainReason r);
 struct GainCheckOptions {
   double step_s = 0.01;           ///< sampling of the reference [s]
   double window_s = 2.0;          ///< window of the persistency-of-excitation and growth means [s]
-  double min_phi_mean = 0.01;     ///< smallest mean of phi over the window [1/s] (a 100 s time constant)
+  /// Smallest mean of phi over the window [1/s] (a 100 s time constant); a window below it has no margin when
+  /// the mean of a(t) over it is above -min_phi_mean too (eta damped at that rate by neither).
+  double min_phi_mean = 0.01;
   double max_condition = 1e3;     ///< largest condition number of K(t)
   double det_margin = 10;         ///< the bracket of (27) must exceed det_margin * det_min
   /// The largest growth rate tolerated [1/s]: the closed loop's largest real part, and ln(spectral radius) / T of
@@ -117,6 +122,7 @@ std::vector<std::complex<double>> sampled_loop_eigenvalues(const control::Contro
 struct GainReport {
   std::string scenario;
   double step_s = 0.01, window_s = 2, duration_s = 0;
+  double min_phi_mean = 0.01;  ///< GainCheckOptions::min_phi_mean
   double period_s = 0;       ///< T = 1 / timing.rate_hz
   int delay_periods = 0;     ///< timing.actuation_delay_periods
   std::vector<GainPoint> points;

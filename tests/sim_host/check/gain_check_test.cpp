@@ -1,6 +1,7 @@
 // The gain checks of skid-sim check against hand-computed cases: the sampled error dynamics' roots, the
 // zero-dynamics map of (31)-(32) against the inverse of H of (30), the internal dynamics' rate against finite
-// differences of (33), the closed loop on a straight line (eigenvalues known in closed form), and the figure-eight's
+// differences of (33), the closed loop on a straight line (eigenvalues known in closed form), the excitation flagged
+// only where the friction does not damp eta either, and the figure-eight's
 // gain sets (two that diverge when run, the paper's that tracks).
 #include <algorithm>
 #include <cmath>
@@ -22,11 +23,11 @@ using namespace skid;
 
 namespace {
 
-sim::Scenario straight_line(const std::string& iol, double rate_hz = 500, int delay = 0) {
+sim::Scenario straight_line(const std::string& iol, double rate_hz = 500, int delay = 0, const char* mu_hat = "0.9") {
   return sim::parse_scenario(
       "name: t\nduration_s: 4\ninitial_state: {vx_mps: 1}\n"
       "trajectory: {type: polynomial, x_coeffs: [0, 1], y_coeffs: [0]}\n"
-      "terrain: {type: constant, mu: 0.9, fr: 0.1}\nestimates: {mu: 0.9, fr: 0.1, beta: 100}\n"
+      "terrain: {type: constant, mu: 0.9, fr: 0.1}\nestimates: {mu: " + std::string(mu_hat) + ", fr: 0.1, beta: 100}\n"
       "controllers: {iol: " + iol + "}\n"
       "timing: {substep_s: 1.0e-4, rate_hz: " + std::to_string(rate_hz) +
           ", actuation_delay_periods: " + std::to_string(delay) + "}\n",
@@ -124,6 +125,27 @@ TEST(GainCheck, StraightLineClosedLoopEigenvalues) {
   const double friction = -0.9 * 9.81 * 100;
   const double expected[6] = {friction, -20, -15, -6, -4, 0};
   for (int i = 0; i < 6; ++i) DOUBLES_EQUAL(expected[i], re[static_cast<std::size_t>(i)], 1e-3 * (1 + std::fabs(expected[i])));
+}
+
+TEST(GainCheck, ExcitationIsFlaggedOnlyWhereTheFrictionDoesNotDampEtaEither) {
+  // A straight line with alpha2 = 0: omega_d = 0, so phi of (43) is 0 throughout. With mu_hat = 0.9 the lateral
+  // slope of (6) damps eta at a = -mu g beta (tanh' = 1 at zero slip): the report says (43) is short and not
+  // flagged. With mu_hat = 0 nothing damps eta (a = -phi = 0): no margin, for the excitation.
+  const std::string gains = "{Kp: [4, 4, 4], K0: [15, 15], alpha1: 2, alpha2: 0, k11: 100, k12: -10, k22: 100}";
+  const sim::GainReport damped = sim::check_gains(straight_line(gains));
+  for (const auto& p : damped.points) {
+    DOUBLES_EQUAL(0, p.phi, 1e-12);
+    DOUBLES_EQUAL(-0.9 * 9.81 * 100, p.eta_rate, 1e-6 * 0.9 * 9.81 * 100);
+  }
+  STRCMP_EQUAL("gains: margin", damped.verdict().c_str());
+  CHECK_TRUE(damped.text().find("the friction's lateral slope damps eta: not flagged") != std::string::npos);
+
+  const sim::GainReport bare = sim::check_gains(straight_line(gains, 500, 0, "0"));
+  for (const auto& p : bare.points) DOUBLES_EQUAL(0, p.eta_rate, 1e-12);
+  CHECK_FALSE(bare.margin());
+  STRCMP_EQUAL("excitation", sim::to_string(bare.stretches.front().reason));
+  DOUBLES_EQUAL(0.0, bare.stretches.front().t0_s, 1e-12);
+  CHECK_TRUE(bare.text().find("eta damped by neither: flagged") != std::string::npos);
 }
 
 TEST(GainCheck, SampledLoopFlagsAFastInnerLoopAtALowRate) {

@@ -1,11 +1,12 @@
 // The gain checks of skid-sim check against hand-computed cases: the sampled error dynamics' roots, the
 // zero-dynamics map of (31)-(32) against the inverse of H of (30), the internal dynamics' rate against finite
 // differences of (33), the closed loop on a straight line (eigenvalues known in closed form), the excitation flagged
-// only where the friction does not damp eta either, and the figure-eight's
+// only where the friction does not damp eta either, and the figure-eights'
 // gain sets (two that diverge when run, the paper's that tracks).
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -179,6 +180,33 @@ TEST(GainCheck, FigureEightFlagsTheDivergingGainSetsAndPassesThePapers) {
       sim::check_gains(figure_eight("{Kp: [5, 5, 5], K0: [10, 10], alpha1: 2, alpha2: 0.1, k11: 100, k12: -10, k22: 100}"));
   CHECK_FALSE(b.margin());
   STRCMP_EQUAL("closed loop", sim::to_string(b.stretches.front().reason));
+}
+
+TEST(GainCheck, ASlowerFigureEightStillPassesThePapersGains) {
+  // X = 5 sin(w t), Y = 2.5 sin(2 w t) with a period of 30 s (the repository's eight takes 20 s): phi of (43) with
+  // alpha2 = 0 stays below 0.01 1/s over 2 s around each crossing, where the friction damps eta instead.
+  const double w = 2 * M_PI / 30;
+  std::string waypoints, sep;
+  for (int k = 0; k <= 60; ++k) {
+    char buf[80];
+    std::snprintf(buf, sizeof buf, "[%d, %.6f, %.6f]", k, 5 * std::sin(w * k), 2.5 * std::sin(2 * w * k));
+    waypoints += sep + buf;
+    sep = ", ";
+  }
+  char head[400];
+  std::snprintf(head, sizeof head,
+                "name: eight30\nduration_s: 60\ninitial_state: {theta_rad: %.9f, vx_mps: %.9f}\n"
+                "trajectory: {type: spline, start_velocity_mps: [%.9f, %.9f], waypoints: [",
+                std::atan2(5 * w, 5 * w), std::hypot(5 * w, 5 * w), 5 * w, 5 * w);
+  const sim::Scenario sc = sim::parse_scenario(
+      std::string(head) + waypoints + "]}\nterrain: {type: constant, mu: 0.9, fr: 0.1}\n"
+      "controllers: {iol: {Kp: [40, 40, 40], K0: [40, 40], alpha1: 2, alpha2: 0, k11: 100, k12: -10, k22: 100}}\n",
+      "eight30.yaml");
+  const sim::GainReport r = sim::check_gains(sc);
+  double smallest_phi_mean = 1e9;
+  for (const auto& p : r.points) smallest_phi_mean = std::min(smallest_phi_mean, p.phi_mean);
+  CHECK_TRUE(smallest_phi_mean < 0.01);  // the excitation alone would have flagged it
+  STRCMP_EQUAL("gains: margin", r.verdict().c_str());
 }
 
 TEST(GainCheck, FigureEightFlaggedSetDivergesWhenRun) {

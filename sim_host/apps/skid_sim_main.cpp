@@ -606,6 +606,17 @@ int cmd_sweep(int argc, char** argv) {
     }
     spec.ranges.push_back(r);
   }
+  if (spec.mode == Mode::kFirmware) {
+    warn_beyond_bus(sc);
+    // As `skid-sim run` does: the nominal scenario's reference against the envelope (docs/envelope.md). Beyond
+    // it, the governor slows the reference time and each run's position RMS measures the lag, not the tracking.
+    const skid::sim::FeasibilityReport check = skid::sim::check_reference(sc);
+    if (!check.feasible())
+      std::fprintf(stderr,
+                   "skid-sim: warning: %s: %s (skid-sim check %s for the table); beyond the envelope the runs' "
+                   "position RMS includes the reference time governor's lag\n",
+                   sc.robot.name, check.verdict().c_str(), spec.scenario_file.c_str());
+  }
   const std::vector<skid::sim::SweepRow> rows = skid::sim::run_sweep(sc, spec);
   return write_sweep_report(out, skid::sim::sweep_meta(spec), rows, plot && spec.shards == 1 && spec.only_run < 0);
 }

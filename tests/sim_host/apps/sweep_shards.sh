@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A sharded sweep run with GNU parallel (three shards, as a job array would) and merged with skid-sim merge gives
-# the same sweep.csv and summary.csv, byte for byte, as the same sweep in one process; run 4 alone gives row 4.
+# the same sweep.csv and summary.csv, byte for byte, as the same sweep in one process; run 4 alone gives row 4;
+# --gains sweeps with the file's gains; a reference beyond the drives' envelope is warned of.
 #   sweep_shards.sh SKID_SIM SCENARIO
 set -euo pipefail
 sim=$1 scenario=$2
@@ -37,4 +38,12 @@ if diff -q <(grep '^[0-9]' "$work/gains/sweep.csv") <(grep '^[0-9]' "$work/own/s
   echo "sweep_shards: --gains changed nothing"; exit 1
 fi
 grep -q -- "--gains $work/gains.yaml" "$work/gains/sweep.csv" || { echo "sweep_shards: header without --gains"; exit 1; }
+# In firmware mode the nominal reference is checked against the drives' envelope first, as `skid-sim run` does: the
+# paper's path at its speed is beyond the default motors (a warning on stderr), the same path without the motor
+# limits is not
+"$sim" sweep "$work/short.yaml" "${g_args[@]}" --out "$work/warned" 2> "$work/warn.txt" > /dev/null
+grep -q "warning: .*infeasible from t = .*governor's lag" "$work/warn.txt" || { echo "sweep_shards: no envelope warning"; exit 1; }
+{ cat "$work/short.yaml"; echo "motor: {enabled: false}"; } > "$work/free.yaml"
+"$sim" sweep "$work/free.yaml" "${g_args[@]}" --out "$work/free" 2> "$work/free.txt" > /dev/null
+if grep -q "infeasible" "$work/free.txt"; then echo "sweep_shards: warned without motor limits"; exit 1; fi
 echo "sweep_shards: PASS"

@@ -1,4 +1,5 @@
-add_library(skid_apps_common STATIC run_outputs.cpp paper_tables.cpp config_doc.cpp scalar_comparison.cpp)
+add_library(skid_apps_common STATIC run_outputs.cpp paper_tables.cpp config_doc.cpp scalar_comparison.cpp
+            envelope_warning.cpp)
 target_include_directories(skid_apps_common PUBLIC ${PROJECT_SOURCE_DIR}/sim_host)
 target_link_libraries(skid_apps_common PUBLIC skid_io skid_sim skid_check PRIVATE skid_warnings)
 

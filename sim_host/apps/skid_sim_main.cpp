@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "apps/config_doc.hpp"
+#include "apps/envelope_warning.hpp"
 #include "check/gain_check.hpp"
 #include "check/reference_check.hpp"
 #include "apps/paper_tables.hpp"
@@ -182,15 +183,7 @@ int cmd_run(int argc, char** argv) {
   if (!load_one_scenario(file, gains, sc)) return 2;  // everything is checked before any file is written
   if (mode == "firmware") warn_beyond_bus(sc);
   if (!make_output_dir(out)) return 1;
-  if (mode == "firmware") {
-    // The reference against the envelope first: a warning, not a refusal (docs/envelope.md).
-    const skid::sim::FeasibilityReport check = skid::sim::check_reference(sc);
-    if (!check.feasible()) {
-      std::printf("warning: %s: %s (skid-sim check %s for the table)\n", sc.robot.name, check.verdict().c_str(),
-                  file.c_str());
-      if (const std::string a = check.advice(); !a.empty()) std::printf("%s", a.c_str());
-    }
-  }
+  if (mode == "firmware") std::printf("%s", skid::sim::envelope_warning(sc, file).c_str());
   int rc = 0;
   std::vector<std::string> stems;
   for (ControllerKind k : kinds) {
@@ -608,14 +601,11 @@ int cmd_sweep(int argc, char** argv) {
   }
   if (spec.mode == Mode::kFirmware) {
     warn_beyond_bus(sc);
-    // As `skid-sim run` does: the nominal scenario's reference against the envelope (docs/envelope.md). Beyond
-    // it, the governor slows the reference time and each run's position RMS measures the lag, not the tracking.
-    const skid::sim::FeasibilityReport check = skid::sim::check_reference(sc);
-    if (!check.feasible())
-      std::fprintf(stderr,
-                   "skid-sim: warning: %s: %s (skid-sim check %s for the table); beyond the envelope the runs' "
-                   "position RMS includes the reference time governor's lag\n",
-                   sc.robot.name, check.verdict().c_str(), spec.scenario_file.c_str());
+    // As `skid-sim run` does. Beyond the envelope the governor slows the reference time, and each run's position
+    // RMS measures that lag more than the tracking.
+    if (const std::string w = skid::sim::envelope_warning(sc, spec.scenario_file); !w.empty())
+      std::fprintf(stderr, "skid-sim: %sbeyond the envelope the runs' position RMS includes the reference time "
+                   "governor's lag\n", w.c_str());
   }
   const std::vector<skid::sim::SweepRow> rows = skid::sim::run_sweep(sc, spec);
   return write_sweep_report(out, skid::sim::sweep_meta(spec), rows, plot && spec.shards == 1 && spec.only_run < 0);

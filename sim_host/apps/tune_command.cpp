@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "apps/envelope_warning.hpp"
 #include "cli/cli_options.hpp"
 #include "scenario/gains_file.hpp"
 #include "scenario/scenario_parser.hpp"
@@ -85,6 +86,11 @@ int tune_command(int argc, char** argv) {
   for (const std::string& f : files) {
     try {
       spec.scenarios.push_back(load_scenario(f));
+      // As `skid-sim run` does; beyond the envelope the cost's RMS includes the reference time governor's lag.
+      if (spec.mode == Mode::kFirmware)
+        if (const std::string w = envelope_warning(spec.scenarios.back(), f); !w.empty())
+          std::fprintf(stderr, "skid-sim tune: %sbeyond the envelope the cost's position RMS includes the reference "
+                       "time governor's lag\n", w.c_str());
     } catch (const ScenarioError& e) {
       std::fprintf(stderr, "skid-sim: %s\n", e.what());
       return 2;

@@ -42,7 +42,8 @@ grep -q -- "--gains $work/gains.yaml" "$work/gains/sweep.csv" || { echo "sweep_s
 # paper's path at its speed is beyond the default motors (a warning on stderr), the same path without the motor
 # limits is not
 "$sim" sweep "$work/short.yaml" "${g_args[@]}" --out "$work/warned" 2> "$work/warn.txt" > /dev/null
-grep -q "warning: .*infeasible from t = .*governor's lag" "$work/warn.txt" || { echo "sweep_shards: no envelope warning"; exit 1; }
+{ grep -q "warning: .*infeasible from t = " "$work/warn.txt" && grep -q "governor's lag" "$work/warn.txt"; } ||
+  { echo "sweep_shards: no envelope warning"; exit 1; }
 { cat "$work/short.yaml"; echo "motor: {enabled: false}"; } > "$work/free.yaml"
 "$sim" sweep "$work/free.yaml" "${g_args[@]}" --out "$work/free" 2> "$work/free.txt" > /dev/null
 if grep -q "infeasible" "$work/free.txt"; then echo "sweep_shards: warned without motor limits"; exit 1; fi

@@ -9,7 +9,7 @@ trap 'rm -rf "$work"' EXIT
 sed 's/^duration_s: .*/duration_s: 6/; s/rms_window_s: \[.*\]/rms_window_s: [0, 6]/; s/path_window_s: \[.*\]/path_window_s: [0, 6]/' \
   "$scenario" > "$work/short.yaml"
 "$sim" tune "$work/short.yaml" --controller iol --mode firmware --evals 16 --seed 3 --quiet --out "$work/iol.yaml" \
-  > "$work/tune.txt"
+  > "$work/tune.txt" 2> "$work/tune_err.txt"
 line=$(grep 'RMS |p~_xy| hand-set' "$work/tune.txt")
 hand=$(sed -E 's/.*; cost ([0-9.e+-]+) -> .*/\1/' <<< "$line")
 cost=$(sed -E 's/.*; cost [0-9.e+-]+ -> ([0-9.e+-]+)$/\1/' <<< "$line")
@@ -38,4 +38,13 @@ if "$sim" tune "$work/short.yaml" --controller iol --only-boxes --quiet --out "$
   echo "tune_gains_file: --only-boxes without --box was accepted"; exit 1
 fi
 grep -q -- '--only-boxes needs at least one --box' "$work/err.txt" || { echo "tune_gains_file: unclear error"; exit 1; }
+# A firmware-mode search over a reference beyond the drives' envelope (4 m/s, above the motors' 3 m/s) is warned of
+# on stderr, as skid-sim run does; the feasible one above was not.
+if grep -q "warning:" "$work/tune_err.txt"; then echo "tune_gains_file: a warning for a feasible scenario"; exit 1; fi
+sed 's/x_coeffs: \[0, 1\]/x_coeffs: [0, 4]/' "$work/short.yaml" > "$work/fast.yaml"
+grep -q 'x_coeffs: \[0, 4\]' "$work/fast.yaml" || { echo "tune_gains_file: the scenario's X is not t"; exit 1; }
+"$sim" tune "$work/fast.yaml" --controller dfl --mode firmware --evals 2 --quiet --out "$work/fast.gains.yaml" \
+  > /dev/null 2> "$work/fast.txt"
+{ grep -q "warning: .*infeasible from t = " "$work/fast.txt" && grep -q "governor's lag" "$work/fast.txt"; } ||
+  { echo "tune_gains_file: no envelope warning"; exit 1; }
 echo "tune_gains_file: PASS"

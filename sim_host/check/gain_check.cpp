@@ -407,11 +407,10 @@ std::string GainReport::text() const {
       for (const GainPoint& p : points)
         if (p.phi_mean < min_phi_mean) a_worst = std::max(a_worst, p.eta_rate_mean);
       std::snprintf(buf, sizeof buf,
-                    "  (43) is short of %.3g 1/s there; where it is, the largest mean of a over %.3g s is %+.4g 1/s "
-                    "(%s)\n",
+                    "  where the mean of phi is below %.3g 1/s, the largest mean of a over %.3g s is %+.4g 1/s: %s\n",
                     min_phi_mean, window_s, a_worst,
-                    a_worst <= -min_phi_mean ? "the friction's lateral slope damps eta: not flagged"
-                                             : "eta damped by neither: flagged");
+                    a_worst <= -min_phi_mean ? "the friction's lateral slope damps eta there (not flagged)"
+                                             : "eta is damped by neither (flagged)");
       s += buf;
     }
     std::snprintf(buf, sizeof buf,

@@ -139,14 +139,14 @@ TEST(GainCheck, ExcitationIsFlaggedOnlyWhereTheFrictionDoesNotDampEtaEither) {
     DOUBLES_EQUAL(-0.9 * 9.81 * 100, p.eta_rate, 1e-6 * 0.9 * 9.81 * 100);
   }
   STRCMP_EQUAL("gains: margin", damped.verdict().c_str());
-  CHECK_TRUE(damped.text().find("the friction's lateral slope damps eta: not flagged") != std::string::npos);
+  CHECK_TRUE(damped.text().find("the friction's lateral slope damps eta there (not flagged)") != std::string::npos);
 
   const sim::GainReport bare = sim::check_gains(straight_line(gains, 500, 0, "0"));
   for (const auto& p : bare.points) DOUBLES_EQUAL(0, p.eta_rate, 1e-12);
   CHECK_FALSE(bare.margin());
   STRCMP_EQUAL("excitation", sim::to_string(bare.stretches.front().reason));
   DOUBLES_EQUAL(0.0, bare.stretches.front().t0_s, 1e-12);
-  CHECK_TRUE(bare.text().find("eta damped by neither: flagged") != std::string::npos);
+  CHECK_TRUE(bare.text().find("eta is damped by neither (flagged)") != std::string::npos);
 }
 
 TEST(GainCheck, SampledLoopFlagsAFastInnerLoopAtALowRate) {

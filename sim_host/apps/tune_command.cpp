@@ -34,7 +34,7 @@ int tune_command(int argc, char** argv) {
   TuneSpec spec;
   std::vector<std::string> files, boxes;
   bool only_boxes = false;
-  std::string controller, mode = "paper", out, joint = "mean";
+  std::string controller, mode = "paper", out, joint = "mean", start_file;
   spec.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
   std::string command = "skid-sim tune";
   try {
@@ -63,6 +63,7 @@ int tune_command(int argc, char** argv) {
       else if (a == "--w-margin")
         spec.weights.margin_m = cli::number_option(a, value("--w-margin"), config::Interval{"[0, 1e3]", 0, 1e3, true, true});
       else if (a == "--out") out = cli::nonempty_option(a, value("--out"));
+      else if (a == "--start") start_file = cli::nonempty_option(a, value("--start"));
       else if (a == "--quiet") spec.progress = false;
       else if (a == "--only-boxes") only_boxes = true;
       else if (!a.empty() && a[0] == '-') return usage("unknown option " + a);
@@ -97,10 +98,20 @@ int tune_command(int argc, char** argv) {
     }
   }
   if (only_boxes && boxes.empty()) return usage("--only-boxes needs at least one --box");
-  if (!only_boxes) spec.keys = default_keys(spec.scenarios.front(), spec.controller);
+  // The default boxes are about the start: the hand-set gains, or the --start file's over the first scenario.
+  Scenario start = spec.scenarios.front();
+  if (!start_file.empty()) {
+    try {
+      apply_gains_file(start, start_file);
+    } catch (const ScenarioError& e) {
+      std::fprintf(stderr, "skid-sim: %s\n", e.what());
+      return 2;
+    }
+  }
+  if (!only_boxes) spec.keys = default_keys(start, spec.controller);
   for (const std::string& b : boxes) {
     TuneKey k;
-    const std::string err = parse_box(b, spec.scenarios.front(), spec.controller, k);
+    const std::string err = parse_box(b, start, spec.controller, k);
     if (!err.empty()) return usage(err);
     bool replaced = false;
     for (TuneKey& d : spec.keys)
@@ -110,6 +121,7 @@ int tune_command(int argc, char** argv) {
       }
     if (!replaced) spec.keys.push_back(k);
   }
+  if (!start_file.empty()) spec.start = key_values(start, spec.keys);
   if (out.empty()) out = "out/tune/" + std::string(control::to_string(spec.controller)) + ".gains.yaml";
 
   const TuneResult r = tune(spec);
@@ -124,6 +136,7 @@ int tune_command(int argc, char** argv) {
   report += "cost: " + std::string(how) + " over the scenarios; hand-set " +
             fmt(r.hand_cost) + ", tuned " + fmt(r.best_cost) + " (" + std::to_string(r.evaluations) +
             " evaluations, " + std::to_string(r.global_evaluations) + " in the global stage)\n";
+  if (!start_file.empty()) report += "start: " + start_file + ", cost " + fmt(r.start_cost) + "\n";
   for (std::size_t i = 0; i < r.best_terms.size(); ++i) {
     const ScenarioCost& h = r.hand_terms[i];
     const ScenarioCost& b = r.best_terms[i];
@@ -140,7 +153,8 @@ int tune_command(int argc, char** argv) {
   }
   for (std::size_t i = 0; i < spec.keys.size(); ++i)
     report += spec.keys[i].key + ": " + fmt(r.hand[i]) + " -> " + fmt(r.best[i]) + " in [" + fmt(spec.keys[i].lo) +
-              ", " + fmt(spec.keys[i].hi) + "]" + (spec.keys[i].log ? " (log)" : "") + "\n";
+              ", " + fmt(spec.keys[i].hi) + "]" + (spec.keys[i].log ? " (log)" : "") +
+              (spec.start.empty() ? "" : "; start " + fmt(spec.start[i])) + "\n";
   std::fputs(report.c_str(), stdout);
 
   const std::string text = gains_fragment(r.tuned, spec.controller, report);

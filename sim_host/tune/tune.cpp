@@ -60,10 +60,15 @@ const char* kBacksteppingKeys[] = {"k1", "k2", "k3", "k4", "k6"};
 
 }  // namespace
 
-UnitCube::UnitCube(std::vector<TuneKey> keys, const std::vector<double>& hand) : keys_(std::move(keys)) {
+UnitCube::UnitCube(std::vector<TuneKey> keys, const std::vector<double>& hand, const std::vector<double>& start)
+    : keys_(std::move(keys)) {
   for (std::size_t i = 0; i < keys_.size(); ++i) {
     hand_u_.push_back(to_unit(keys_[i], hand[i]));
     hand_v_.push_back(std::clamp(hand[i], keys_[i].lo, keys_[i].hi));
+    if (!start.empty()) {
+      start_u_.push_back(to_unit(keys_[i], start[i]));
+      start_v_.push_back(std::clamp(start[i], keys_[i].lo, keys_[i].hi));
+    }
   }
 }
 
@@ -75,7 +80,16 @@ std::vector<double> UnitCube::unit(const std::vector<double>& values) const {
 
 std::vector<double> UnitCube::values(const std::vector<double>& u) const {
   std::vector<double> v(keys_.size());
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = u[i] == hand_u_[i] ? hand_v_[i] : to_value(keys_[i], u[i]);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    v[i] = u[i] == hand_u_[i]                         ? hand_v_[i]
+           : !start_u_.empty() && u[i] == start_u_[i] ? start_v_[i]
+                                                      : to_value(keys_[i], u[i]);
+  return v;
+}
+
+std::vector<double> key_values(const Scenario& sc, const std::vector<TuneKey>& keys) {
+  std::vector<double> v;
+  for (const TuneKey& k : keys) v.push_back(value_of(sc, k.key));
   return v;
 }
 
@@ -327,8 +341,9 @@ TuneResult tune(const TuneSpec& spec) {
   if (spec.keys.empty()) throw std::invalid_argument("tune needs at least one key");
   const std::size_t n = spec.keys.size();
   TuneResult res;
-  for (const TuneKey& k : spec.keys) res.hand.push_back(value_of(spec.scenarios.front(), k.key));
-  const UnitCube cube(spec.keys, res.hand);
+  if (!spec.start.empty() && spec.start.size() != n) throw std::invalid_argument("tune: one start value per key");
+  res.hand = key_values(spec.scenarios.front(), spec.keys);
+  const UnitCube cube(spec.keys, res.hand, spec.start);
   const std::vector<double> u = cube.unit(res.hand);
   Objective obj(spec, res.own_terms, cube);
   // Each scenario with its own gains (the ratio's references), then the hand-set gains (the first scenario's,
@@ -337,9 +352,13 @@ TuneResult tune(const TuneSpec& spec) {
   res.hand_terms = obj.evaluate(res.hand);
   res.hand_cost = joint_cost(res.hand_terms, spec.joint, res.own_terms);
   obj(u);
+  std::vector<double> ug = u;  // the global stage's first point: the start, or the hand-set gains
+  if (!spec.start.empty()) {
+    ug = cube.unit(spec.start);
+    res.start_cost = obj(ug);
+  }
   nlopt::srand(spec.seed);
-  const int global = std::max(0, static_cast<int>(std::lround(spec.global_share * spec.evals)) - 1);
-  std::vector<double> ug = u;
+  const int global = std::max(0, static_cast<int>(std::lround(spec.global_share * spec.evals)) - obj.count());
   run_stage(nlopt::GN_CRS2_LM, ug, global, obj, 0);
   res.global_evaluations = obj.count();
   std::vector<double> ul = cube.unit(obj.best());

@@ -71,11 +71,15 @@ struct TuneSpec {
   JointCost joint = JointCost::kMean;  ///< how the scenarios' costs combine
   bool gain_checks = true;       ///< the margin term (IOL)
   bool progress = true;          ///< the progress bar on stderr
+  /// Where the search starts: the keys' values (clipped into the boxes), e.g. another design's gains; empty: the
+  /// hand-set gains. Both are evaluated first; the result is still never worse than the hand-set gains.
+  std::vector<double> start;
 };
 
 struct TuneResult {
   std::vector<double> hand, best;  ///< the keys' values: the hand-set (of the first scenario) and the tuned
   double hand_cost = 0, best_cost = 0;
+  double start_cost = 0;  ///< the joint cost at TuneSpec::start (when given)
   std::vector<ScenarioCost> hand_terms, best_terms;  ///< per scenario
   std::vector<ScenarioCost> own_terms;  ///< per scenario, with its own gains (the references of the ratio costs)
   int evaluations = 0;
@@ -86,10 +90,11 @@ struct TuneResult {
 /// The map between the search's unit cube [0, 1]^n and the keys' boxes: per key lo + u (hi - lo), or lo (hi / lo)^u
 /// for a log box. The ends map to lo and hi exactly, and the hand-set point's coordinates (unit(hand)) map back to
 /// the hand-set values themselves, clipped into their boxes: a gain the search leaves where it was stays as the file
-/// wrote it, not its round trip through the logarithms (4 -> 3.999999999999999).
+/// wrote it, not its round trip through the logarithms (4 -> 3.999999999999999). So does a start point's (when not
+/// empty), where its coordinate differs from the hand-set point's.
 class UnitCube {
  public:
-  UnitCube(std::vector<TuneKey> keys, const std::vector<double>& hand);
+  UnitCube(std::vector<TuneKey> keys, const std::vector<double>& hand, const std::vector<double>& start = {});
   /// The point of the cube for the keys' values (each clipped into [0, 1]).
   std::vector<double> unit(const std::vector<double>& values) const;
   /// The keys' values at a point of the cube (each coordinate clipped into [0, 1]).
@@ -97,7 +102,8 @@ class UnitCube {
 
  private:
   std::vector<TuneKey> keys_;
-  std::vector<double> hand_u_, hand_v_;  ///< the hand-set point in the cube and in the boxes
+  std::vector<double> hand_u_, hand_v_;    ///< the hand-set point in the cube and in the boxes
+  std::vector<double> start_u_, start_v_;  ///< the start point's (empty without one)
 };
 
 /// The default keys of a controller and their boxes: the gains of its table (IOL: the diagonals of Kp and K0,
@@ -109,6 +115,8 @@ std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind ki
 /// "" or why not, naming the key.
 std::string parse_box(const std::string& text, const Scenario& sc, control::ControllerKind kind, TuneKey& out);
 
+/// The keys' values in sc.
+std::vector<double> key_values(const Scenario& sc, const std::vector<TuneKey>& keys);
 /// The scenario with the keys set to values; "" or why the result is refused (the key and its rule).
 std::string apply_values(Scenario& sc, const std::vector<TuneKey>& keys, const std::vector<double>& values);
 

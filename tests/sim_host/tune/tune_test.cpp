@@ -1,7 +1,8 @@
 // skid-sim tune: on a short firmware-mode scenario a small budget lowers the cost below the hand-set gains'; the
 // gains file it writes, read back over the scenario, gives the reported cost exactly; the same seed gives the same
 // gains; the boxes follow the parameter tables; the unit cube maps its ends and the hand-set point to the boxes'
-// ends and the hand-set values exactly; a gains file changes only the keys it gives; the repository's tuned
+// ends and the hand-set values exactly; a start point is evaluated as given and the result is the better of it and
+// the hand-set gains; a gains file changes only the keys it gives; the repository's tuned
 // gains files (scenarios/tuned) still give the RMS their headers report.
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenario/gains_file.hpp"
@@ -158,6 +160,41 @@ TEST(Tune, TheUnitCubeGivesTheEndsAndTheHandSetValuesExactly) {
   // A hand-set value outside its box comes back clipped into it.
   const sim::UnitCube outside({{"a", 0.4, 40, true}}, {55});
   DOUBLES_EQUAL(40, outside.values(outside.unit({55})).front(), 0);
+}
+
+TEST(Tune, AStartIsEvaluatedAsGivenAndNeverMakesTheResultWorseThanTheHandSetGains) {
+  // Two evaluations: the hand-set gains and the start, nothing else; the result is the better of the two, each
+  // exactly as given (the start's values are not their round trip through the cube). The whole 40 s of atrv2-poly:
+  // over its first 6 s the effort term outweighs what the stiffer gains gain.
+  const sim::Scenario sc = sim::load_scenario(SKID_SOURCE_DIR "/scenarios/atrv2-poly.yaml");
+  auto with_start = [&](const char* iol_gains) {
+    sim::Scenario start = sc;
+    sim::apply_gains_text(start, std::string("controllers:\n  iol: ") + iol_gains + "\n", "start.yaml");
+    sim::TuneSpec spec = spec_for(sc, control::ControllerKind::kIol, 2);
+    spec.keys = sim::default_keys(start, control::ControllerKind::kIol);  // the boxes about the start
+    spec.start = sim::key_values(start, spec.keys);
+    const sim::TuneResult r = sim::tune(spec);
+    CHECK_EQUAL(2, r.evaluations);
+    const sim::ScenarioCost own = sim::scenario_cost(start, control::ControllerKind::kIol, spec.mode, spec.weights, true);
+    DOUBLES_EQUAL(own.cost, r.start_cost, 0);
+    return std::make_pair(spec, r);
+  };
+  // The paper's Kp = K0 = 40 I remove the start's offset faster than the hand-set 4 I and 15 I.
+  const auto [faster, a] = with_start("{Kp: [40, 40, 40], K0: [40, 40]}");
+  CHECK_TRUE(a.start_cost < a.hand_cost);
+  DOUBLES_EQUAL(a.start_cost, a.best_cost, 0);
+  for (std::size_t i = 0; i < a.best.size(); ++i) DOUBLES_EQUAL(faster.start[i], a.best[i], 0);
+  DOUBLES_EQUAL(40, a.tuned.iol.Kp(0, 0), 0);
+  // Kp = I, K0 = 2 I leave it: the hand-set gains stay.
+  const auto [slower, b] = with_start("{Kp: [1, 1, 1], K0: [2, 2]}");
+  CHECK_TRUE(b.start_cost > b.hand_cost);
+  DOUBLES_EQUAL(b.hand_cost, b.best_cost, 0);
+  for (std::size_t i = 0; i < b.best.size(); ++i) DOUBLES_EQUAL(b.hand[i], b.best[i], 0);
+  DOUBLES_EQUAL(4, b.tuned.iol.Kp(0, 0), 0);
+  // One start value per key.
+  sim::TuneSpec bad = faster;
+  bad.start.pop_back();
+  CHECK_THROWS(std::invalid_argument, sim::tune(bad));
 }
 
 TEST(Tune, GainsFileChangesOnlyTheKeysItGives) {

@@ -98,7 +98,7 @@ int tune_command(int argc, char** argv) {
     }
   }
   if (only_boxes && boxes.empty()) return usage("--only-boxes needs at least one --box");
-  // The default boxes are about the start: the hand-set gains, or the --start file's over the first scenario.
+  // The default boxes span the hand-set gains and the --start file's (over the first scenario).
   Scenario start = spec.scenarios.front();
   if (!start_file.empty()) {
     try {
@@ -108,7 +108,7 @@ int tune_command(int argc, char** argv) {
       return 2;
     }
   }
-  if (!only_boxes) spec.keys = default_keys(start, spec.controller);
+  if (!only_boxes) spec.keys = default_keys(spec.scenarios.front(), spec.controller, start_file.empty() ? nullptr : &start);
   for (const std::string& b : boxes) {
     TuneKey k;
     const std::string err = parse_box(b, start, spec.controller, k);

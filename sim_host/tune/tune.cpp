@@ -93,7 +93,7 @@ std::vector<double> key_values(const Scenario& sc, const std::vector<TuneKey>& k
   return v;
 }
 
-std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind kind) {
+std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind kind, const Scenario* start) {
   std::vector<const char*> names;
   switch (kind) {
     case control::ControllerKind::kIol: names.assign(std::begin(kIolKeys), std::end(kIolKeys)); break;
@@ -109,13 +109,16 @@ std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind ki
     double lo = 0, hi = 0;
     if (!table_bounds(sc, k.key, lo, hi)) throw std::logic_error("tune: no key " + k.key);
     const double v = value_of(sc, k.key);
+    const double s = start != nullptr ? value_of(*start, k.key) : v;  // the box spans both
     if (lo > 0 || v > 0) {
-      const double base = v > 0 ? v : hi;
-      k.lo = std::max(lo > 0 ? lo : base * 1e-3, base / 10);
-      k.hi = std::min(hi, base * 10);
+      // the smaller and the larger of the positive ones (the table's top if neither is)
+      const double base_lo = v > 0 && s > 0 ? std::min(v, s) : v > 0 ? v : s > 0 ? s : hi;
+      const double base_hi = v > 0 && s > 0 ? std::max(v, s) : v > 0 ? v : s > 0 ? s : hi;
+      k.lo = std::max(lo > 0 ? lo : base_lo * 1e-3, base_lo / 10);
+      k.hi = std::min(hi, base_hi * 10);
       k.log = true;
     } else {  // a signed gain (k12): a decade either side of zero
-      const double a = std::max(1.0, std::fabs(v)) * 10;
+      const double a = std::max({1.0, std::fabs(v), std::fabs(s)}) * 10;
       k.lo = std::max(lo, -a);
       k.hi = std::min(hi, a);
     }

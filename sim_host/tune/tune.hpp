@@ -108,8 +108,10 @@ class UnitCube {
 
 /// The default keys of a controller and their boxes: the gains of its table (IOL: the diagonals of Kp and K0,
 /// k12, alpha1; DFL: the diagonals of Kp, Kv, Ka; backstepping: k1, k2, k3, k4, k6), each box the decade on either
-/// side of the scenario's value within the table's interval ([v / 10, 10 v]; k12: [-10 |v|, 10 |v|]).
-std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind kind);
+/// side of the scenario's value within the table's interval ([v / 10, 10 v]; k12: [-10 |v|, 10 |v|]). With a start
+/// (TuneSpec::start's scenario), each box spans both values: [min(v, s) / 10, 10 max(v, s)], k12 [-10 a, 10 a] with
+/// a = max(1, |v|, |s|).
+std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind kind, const Scenario* start = nullptr);
 
 /// Parses KEY=LO:HI (KEY a number of controllers.<kind>.*, LO <= HI within the table's interval) into out;
 /// "" or why not, naming the key.

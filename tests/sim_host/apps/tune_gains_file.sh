@@ -47,14 +47,15 @@ grep -q 'x_coeffs: \[0, 4\]' "$work/fast.yaml" || { echo "tune_gains_file: the s
   > /dev/null 2> "$work/fast.txt"
 { grep -q "warning: .*infeasible from t = " "$work/fast.txt" && grep -q "governor's lag" "$work/fast.txt"; } ||
   { echo "tune_gains_file: no envelope warning"; exit 1; }
-# --start: the file's values of the searched keys start the search and centre the boxes; a file the rules refuse
+# --start: the file's values of the searched keys start the search, the boxes spanning them and the hand-set
+# gains; a file the rules refuse
 # stops the command before any run, naming the key, the rule and the line.
 printf 'controllers:\n  iol: {Kp: [40, 40, 40], K0: [40, 40]}\n' > "$work/start.yaml"
 "$sim" tune "$work/short.yaml" --controller iol --mode firmware --evals 2 --quiet --start "$work/start.yaml" \
   --out "$work/started.yaml" > "$work/started.txt"
 grep -q "^start: $work/start.yaml, cost " "$work/started.txt" || { echo "tune_gains_file: no start line"; exit 1; }
-grep -q '^controllers\.iol\.Kp\[0\]\[0\]: 4 -> .* in \[4, 400\] (log); start 40$' "$work/started.txt" ||
-  { echo "tune_gains_file: the box is not about the start"; exit 1; }
+grep -q '^controllers\.iol\.Kp\[0\]\[0\]: 4 -> .* in \[0\.4, 400\] (log); start 40$' "$work/started.txt" ||
+  { echo "tune_gains_file: the box does not span the hand-set gain and the start"; exit 1; }
 printf 'controllers:\n  dfl: {Kp: [300, 195], Kv: [10, 65], Ka: [2, 13]}\n' > "$work/bad_start.yaml"
 if "$sim" tune "$work/short.yaml" --controller dfl --evals 2 --quiet --start "$work/bad_start.yaml" \
     --out "$work/bad.yaml" 2> "$work/bad_err.txt"; then

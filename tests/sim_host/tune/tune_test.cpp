@@ -171,7 +171,7 @@ TEST(Tune, AStartIsEvaluatedAsGivenAndNeverMakesTheResultWorseThanTheHandSetGain
     sim::Scenario start = sc;
     sim::apply_gains_text(start, std::string("controllers:\n  iol: ") + iol_gains + "\n", "start.yaml");
     sim::TuneSpec spec = spec_for(sc, control::ControllerKind::kIol, 2);
-    spec.keys = sim::default_keys(start, control::ControllerKind::kIol);  // the boxes about the start
+    spec.keys = sim::default_keys(sc, control::ControllerKind::kIol, &start);  // the boxes span both
     spec.start = sim::key_values(start, spec.keys);
     const sim::TuneResult r = sim::tune(spec);
     CHECK_EQUAL(2, r.evaluations);
@@ -185,6 +185,10 @@ TEST(Tune, AStartIsEvaluatedAsGivenAndNeverMakesTheResultWorseThanTheHandSetGain
   DOUBLES_EQUAL(a.start_cost, a.best_cost, 0);
   for (std::size_t i = 0; i < a.best.size(); ++i) DOUBLES_EQUAL(faster.start[i], a.best[i], 0);
   DOUBLES_EQUAL(40, a.tuned.iol.Kp(0, 0), 0);
+  // Kp[0][0]'s box spans the hand-set 4 and the start's 40: [4 / 10, 10 x 40].
+  STRCMP_EQUAL("controllers.iol.Kp[0][0]", faster.keys[0].key.c_str());
+  DOUBLES_EQUAL(0.4, faster.keys[0].lo, 1e-15);
+  DOUBLES_EQUAL(400, faster.keys[0].hi, 1e-12);
   // Kp = I, K0 = 2 I leave it: the hand-set gains stay.
   const auto [slower, b] = with_start("{Kp: [1, 1, 1], K0: [2, 2]}");
   CHECK_TRUE(b.start_cost > b.hand_cost);
@@ -219,8 +223,9 @@ TEST(Tune, GainsFileChangesOnlyTheKeysItGives) {
 
 TEST(Tune, TheRepositorysTunedGainsFilesGiveTheRmsTheirHeadersReport) {
   // Each file's header: "# command: skid-sim tune SCENARIO... --controller C ...", then "# NAME: RMS |p~_xy|
-  // hand-set H m, tuned T m ..." per scenario. The first scenario with the file's gains must give T again; a change
-  // of the firmware's behaviour that moves it means the file is stale (re-run the command in its header).
+  // hand-set H m, tuned T m ..." per scenario. The first scenario with the file's gains must give T again (H where
+  // tools/tune-joint's gate refused the result and the file holds the hand-set gains); a change of the firmware's
+  // behaviour that moves it means the file is stale (re-run the command in its header).
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator(SKID_SOURCE_DIR "/scenarios/tuned")) {
     if (e.path().extension() != ".yaml") continue;
@@ -239,14 +244,18 @@ TEST(Tune, TheRepositorysTunedGainsFilesGiveTheRmsTheirHeadersReport) {
     CHECK_TEXT(!scenario_path.empty() && !controller.empty(), what.c_str());
     sim::Scenario sc = sim::load_scenario(std::string(SKID_SOURCE_DIR) + "/" + scenario_path);
     sim::apply_gains_file(sc, e.path().string());
-    double reported = -1;
+    double reported = -1, hand = -1;
+    bool holds_hand_set = false;
     const std::string prefix = "# " + std::string(sc.robot.name) + ": RMS |p~_xy| hand-set ";
-    while (std::getline(in, line))
-      if (line.rfind(prefix, 0) == 0) {
+    while (std::getline(in, line)) {
+      if (reported < 0 && line.rfind(prefix, 0) == 0) {
         const std::size_t at = line.find(", tuned ");
+        hand = std::stod(line.substr(prefix.size()));
         if (at != std::string::npos) reported = std::stod(line.substr(at + 8));
-        break;
       }
+      if (line.rfind("# this file holds the hand-set gains", 0) == 0) holds_hand_set = true;
+    }
+    if (holds_hand_set) reported = hand;
     CHECK_TEXT(reported > 0, what.c_str());
     control::ControllerKind kind{};
     CHECK_TEXT(control::parse_controller_kind(controller.c_str(), kind), what.c_str());

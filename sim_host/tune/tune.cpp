@@ -112,8 +112,13 @@ std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind ki
     const double s = start != nullptr ? value_of(*start, k.key) : v;  // the box spans both
     if (lo > 0 || v > 0) {
       // the smaller and the larger of the positive ones (the table's top if neither is)
-      const double base_lo = v > 0 && s > 0 ? std::min(v, s) : v > 0 ? v : s > 0 ? s : hi;
-      const double base_hi = v > 0 && s > 0 ? std::max(v, s) : v > 0 ? v : s > 0 ? s : hi;
+      double base_lo = hi, base_hi = 0;
+      for (const double x : {v, s})
+        if (x > 0) {
+          base_lo = std::min(base_lo, x);
+          base_hi = std::max(base_hi, x);
+        }
+      if (!(base_hi > 0)) base_hi = hi;
       k.lo = std::max(lo > 0 ? lo : base_lo * 1e-3, base_lo / 10);
       k.hi = std::min(hi, base_hi * 10);
       k.log = true;

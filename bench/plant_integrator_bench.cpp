@@ -8,13 +8,19 @@
 //      seconds per CPU second of the thread ("x real time per core") for paper-poly and the longer yard loop.
 //   3. the truth error in closed loop: whole firmware-mode runs with each integrator against the same run with RK4 at
 //      1e-5 s (the controller reacting to each integrator's states), largest difference at the period boundaries.
+//   4. with --growth NAME CONTROLLER, alone: how the open-loop replay's difference to the reference grows, the time
+//      at which it first exceeds each decade from 1e-7 to 1e-2 (largest state component) for RK4 at 1e-4 s and
+//      dopri5 at 1 and 0.01 times the scenario's tolerance, with RK4's difference at that time (an unstable replay
+//      grows both alike, and the ratio is the integrators' local errors).
 //   plant_integrator_bench [--scenarios DIR] [--tol-scan] [--closed-loop-only] [--repeat N]
+//                          [--growth NAME CONTROLLER]
 #include <time.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -113,6 +119,37 @@ sim::RobotPlantConfig dopri5(const sim::Scenario& sc, double tol_scale) {
   return c;
 }
 
+/// Largest state component of the difference between a and ref at period boundary k.
+double largest_difference(const Replay& a, const Replay& ref, std::size_t k) {
+  return (a.at_boundaries[k] - ref.at_boundaries[k]).cwiseAbs().maxCoeff();
+}
+
+/// Item 4 of the file comment: the times at which each integrator's replay first differs from RK4 at 1e-5 s by more
+/// than each decade.
+void print_growth(const sim::Scenario& sc, control::ControllerKind kind) {
+  const Recording rec = record_targets(sc, kind);
+  const Replay ref = replay(sc, rec, rk4(sc, 1e-5));
+  const Replay r4 = replay(sc, rec, rk4(sc, 1e-4));
+  std::printf("Growth of the open-loop replay's difference to RK4 at 1e-5 s, %s / %s (largest state component)\n",
+              sc.robot.name, control::to_string(kind));
+  const std::size_t n = std::min(ref.at_boundaries.size(), r4.at_boundaries.size());
+  const auto print_row_of = [&](const char* label, const Replay& r) {
+    std::printf("  %-16s", label);
+    double threshold = 1e-7;
+    for (std::size_t k = 0; k < std::min(n, r.at_boundaries.size()) && threshold < 2e-2; ++k) {
+      const double d = largest_difference(r, ref, k);
+      if (d <= threshold) continue;
+      std::printf("  > %.0e at %6.2f s (rk4 1e-4 s %.1e)", threshold, rec.period_s * static_cast<double>(k + 1),
+                  largest_difference(r4, ref, k));
+      threshold *= 10;
+    }
+    std::printf("\n");
+  };
+  print_row_of("rk4 1e-4 s", r4);
+  print_row_of("dopri5", replay(sc, rec, dopri5(sc, 1)));
+  print_row_of("dopri5 tol x0.01", replay(sc, rec, dopri5(sc, 1e-2)));
+}
+
 void print_row(const char* label, const TruthError& e, const Replay& r, double sim_s) {
   const double periods = static_cast<double>(std::max<std::uint64_t>(1, r.stats.periods));
   std::printf("    %-16s |dp| %9.2e m  dtheta %9.2e rad  dv %9.2e m/s  domega %9.2e rad/s", label, e.position_m,
@@ -167,11 +204,32 @@ int main(int argc, char** argv) {
   std::string dir = SKID_SOURCE_DIR "/scenarios";
   bool scan = false, open_loop = true;
   int repeat = 5;
+  const char* growth_name = nullptr;
+  const char* growth_controller = nullptr;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--scenarios") == 0 && i + 1 < argc) dir = argv[++i];
     else if (std::strcmp(argv[i], "--tol-scan") == 0) scan = true;
     else if (std::strcmp(argv[i], "--closed-loop-only") == 0) open_loop = false;
     else if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) repeat = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--growth") == 0 && i + 2 < argc) {
+      growth_name = argv[++i];
+      growth_controller = argv[++i];
+    }
+  }
+  if (growth_name != nullptr) {
+    control::ControllerKind kind{};
+    if (!control::parse_controller_kind(growth_controller, kind)) {
+      std::fprintf(stderr, "plant_integrator_bench: --growth: controller '%s' is not one of iol, dfl, backstepping\n",
+                   growth_controller);
+      return 2;
+    }
+    try {
+      print_growth(sim::load_scenario(dir + "/" + growth_name + ".yaml"), kind);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "plant_integrator_bench: --growth: %s\n", e.what());
+      return 2;
+    }
+    return 0;
   }
   const char* names[] = {"paper-circle-w1", "paper-circle-w2", "paper-circle-w3", "paper-poly", "paper-sine",
                          "example-yard-loop"};

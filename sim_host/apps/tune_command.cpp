@@ -111,7 +111,7 @@ int tune_command(int argc, char** argv) {
   if (!only_boxes) spec.keys = default_keys(spec.scenarios.front(), spec.controller, start_file.empty() ? nullptr : &start);
   for (const std::string& b : boxes) {
     TuneKey k;
-    const std::string err = parse_box(b, start, spec.controller, k);
+    const std::string err = parse_box(b, spec.scenarios.front(), spec.controller, k);
     if (!err.empty()) return usage(err);
     bool replaced = false;
     for (TuneKey& d : spec.keys)

@@ -20,6 +20,26 @@
 // whatever the error; v_d_dot is the exact derivative of the limited expression. In paper mode, and with the
 // motor limits off, the law is (15) as published.
 //
+// Lateral feedback (an extension of (15), firmware's choice; k_lateral = 0, the default, is (15) as published). The
+// y row of (15) asks for v_yd = -kp_y p~_y, a lateral velocity that no input gives (G of (21) has no third row), so
+// the lateral error of z is a marginal mode of the loop (docs/tuning.md) and the paper proves only ultimate
+// boundedness. With k_lateral > 0 the heading part of the correction also turns the robot towards the reference
+// point, as Kanayama's unicycle tracking law does:
+//   c_theta = kp_theta p~_theta + k_lateral v_r l,   l = -sin(theta) p~_x + cos(theta) p~_y,
+//   v_r = cos(theta_r) x_r_dot + sin(theta_r) y_r_dot,
+// l the lateral offset of z from the reference point in the robot's frame and v_r the reference's signed speed
+// along its heading (with the sign the correction turns the right way when reversing too). In the robot's frame,
+// a reference point far ahead of a robot that points away from it shows as a lateral offset, and the robot turns
+// towards it; in the reference's frame, a robot lagging along a curve shows as one too, and that term then holds
+// a heading error against kp_theta p~_theta (a robot lost on the robustness sweep's draws, docs/tuning.md). The two
+// agree to first order about the reference. c_theta_dot is its exact derivative (l_dot from p~_dot of (17) and
+// omega; v_r_dot from the reference's acceleration and theta_r_dot). On a straight line at speed v, with y of (26)
+// at zero and the lateral slip neglected, l_dot = v p~_theta + d0 omega and
+// omega = -kp_theta p~_theta - k_lateral v l give
+//   s^2 + (kp_theta + d0 k_lateral v) s + k_lateral v^2 = 0,
+// so the lateral mode is restored at the rate k_lateral v^2 / kp_theta for small k_lateral. In firmware mode the
+// smooth saturation below bounds c_theta, lateral part included.
+//
 // Friction adaptation (an extension; the paper's closing section lists on-line adaptation as future work). With
 // gamma_fr = gamma_mu = 0 (the default) the law uses the model's constant estimates, as published, and has no
 // state. With either gain positive the controller state is x_c = (fr_hat, mu_hat), starting at the estimates, and
@@ -62,6 +82,8 @@ struct IolGains {
   /// Smallest admissible |k11 k22 - k12 k21| (the bracket of (27)); below it the step reports
   /// kSingularGain. With the structure (42) the bracket is k11 k22 + k12^2 > 0 by construction.
   S det_min = S(1e-9);
+  /// Heading correction per metre of lateral error and m/s of reference speed (the file comment) [1/m^2], >= 0.
+  S k_lateral = S(0);
   PointKinematics kinematics = PointKinematics::kPaper;
   /// Outer-loop limits, applied only while the actuators are bounded (firmware mode, motor limits on): the
   /// largest position correction |Kp p~|_xy [m/s] and heading correction |Kp p~|_theta [rad/s] of (15).
@@ -87,8 +109,8 @@ struct IolGains {
   template <class T>
   IolGains<T> cast() const {
     return {Kp.template cast<T>(), K0.template cast<T>(), T(k11), T(k12), T(k22), T(alpha1), T(alpha2), T(det_min),
-            kinematics, T(correction_limit_mps), T(correction_limit_radps), T(gamma_fr), T(gamma_mu), T(fr_min),
-            T(fr_max), T(mu_min), T(mu_max)};
+            T(k_lateral), kinematics, T(correction_limit_mps), T(correction_limit_radps), T(gamma_fr), T(gamma_mu),
+            T(fr_min), T(fr_max), T(mu_min), T(mu_max)};
   }
 };
 
@@ -128,6 +150,10 @@ inline constexpr config::Param kIolParams[] = {
     config::number<&IolGains<S>::alpha2>("alpha2", "", "[0, 1e3]", "weight of v_xd^2 in phi of (43)"),
     config::number<&IolGains<S>::det_min>("det_min", "", "[1e-12, 1]",
                                           "smallest |k11 k22 - k12 k21| accepted by (27); below it u = 0"),
+    config::number<&IolGains<S>::k_lateral>(
+        "k_lateral", "1/m^2", "[0, 1e3]",
+        "lateral feedback: heading correction per m of lateral error of z and m/s of reference speed (0: (15) as "
+        "published)"),
     config::choice<&IolGains<S>::kinematics>("kinematics", kPointKinematicsNames,
                                              "p_dot = R* v as (17) writes it (paper), or the exact velocity of z"),
     config::number<&IolGains<S>::correction_limit_mps>(
@@ -214,12 +240,12 @@ void smooth_saturation(const Eigen::Matrix<S, N, 1>& c, const Eigen::Matrix<S, N
   sigma_dot = (c_dot - c * (c.dot(c_dot) / (L * L + c2))) / q;
 }
 
-/// Outer kinematic loop (15) and the derivative of v_d given below (18); with active limits the correction
-/// Kp p~ passes through smooth_saturation() (the file comment).
+/// Outer kinematic loop (15) and the derivative of v_d given below (18); k_lateral adds the lateral feedback to the
+/// heading correction, and with active limits the correction passes through smooth_saturation() (the file comment).
 template <class S>
 OuterLoopOutput<S> iol_outer_loop(const model::VehicleParams<S>& vp, const math::Mat3<S>& Kp, PointKinematics kin,
                                   const trajectory::ReferenceSample<S>& ref, const model::StateVector<S>& x,
-                                  const OuterLoopLimits<S>& limits = OuterLoopLimits<S>{}) {
+                                  const OuterLoopLimits<S>& limits = OuterLoopLimits<S>{}, S k_lateral = S(0)) {
   using model::kOmega;
   using model::kTheta;
   using model::kVx;
@@ -233,14 +259,25 @@ OuterLoopOutput<S> iol_outer_loop(const model::VehicleParams<S>& vp, const math:
   const math::Mat3<S> Rs = math::rotation_star(theta);
   const math::Vec3<S> body_rate(x[kVx], x[kVy] + lateral_extra, omega);
   const math::Vec3<S> p_tilde_dot = Rs * body_rate - ref.dp;                     // (17) with the chosen kinematics
+  math::Vec3<S> c = Kp * o.p_tilde;
+  math::Vec3<S> c_dot = Kp * p_tilde_dot;
+  if (k_lateral != S(0)) {  // the lateral feedback (the file comment); skipped at 0, so (15) is computed as before
+    const S thr = ref.p[2], wr = ref.dp[2];
+    const S cr = math::cos(thr), sr = math::sin(thr);
+    const S ct = math::cos(theta), st = math::sin(theta);
+    const S lat = -st * o.p_tilde[0] + ct * o.p_tilde[1];
+    const S lat_dot = -st * p_tilde_dot[0] + ct * p_tilde_dot[1] - omega * (ct * o.p_tilde[0] + st * o.p_tilde[1]);
+    const S vr = cr * ref.dp[0] + sr * ref.dp[1];
+    const S vr_dot = cr * ref.ddp[0] + sr * ref.ddp[1] + wr * (-sr * ref.dp[0] + cr * ref.dp[1]);
+    c[2] += k_lateral * vr * lat;
+    c_dot[2] += k_lateral * (vr_dot * lat + vr * lat_dot);
+  }
   math::Vec3<S> rhs, rhs_dot;
   if (!limits.active) {
-    rhs = ref.dp - Kp * o.p_tilde;
-    rhs_dot = ref.ddp - Kp * p_tilde_dot;
+    rhs = ref.dp - c;
+    rhs_dot = ref.ddp - c_dot;
   } else {
-    // (15) with the correction c = Kp p~ smoothly saturated, and the exact derivative of that expression.
-    const math::Vec3<S> c = Kp * o.p_tilde;
-    const math::Vec3<S> c_dot = Kp * p_tilde_dot;
+    // (15) with the correction c smoothly saturated, and the exact derivative of that expression.
     math::Vec2<S> sxy, sxy_dot;
     smooth_saturation<S, 2>(c.template head<2>(), c_dot.template head<2>(), limits.position_mps, sxy, sxy_dot);
     Eigen::Matrix<S, 1, 1> sth, sth_dot;
@@ -294,7 +331,7 @@ class IolController final : public TrackingController<S> {
     const S J = vp.inertia_kgm2;
 
     const OuterLoopLimits<S> limits{act.bounded, gains_.correction_limit_mps, gains_.correction_limit_radps};
-    const OuterLoopOutput<S> ol = iol_outer_loop(vp, gains_.Kp, gains_.kinematics, ref, x, limits);
+    const OuterLoopOutput<S> ol = iol_outer_loop(vp, gains_.Kp, gains_.kinematics, ref, x, limits, gains_.k_lateral);
     const S vxd = ol.vd[0], vyd = ol.vd[1], wd = ol.vd[2];
     const S vxd_dot = ol.vd_dot[0], vyd_dot = ol.vd_dot[1], wd_dot = ol.vd_dot[2];
     const S vx = x[kVx], vy = x[kVy], w = x[kOmega];

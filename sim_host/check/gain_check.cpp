@@ -277,7 +277,8 @@ GainReport check_gains(const Scenario& sc, const GainCheckOptions& options) {
     const model::StateVector<double> xr = reference_state(model.vehicle, ref);  // the outer loop at zero error
     GainPoint p;
     p.t_s = t;
-    const control::OuterLoopOutput<double> ol = control::iol_outer_loop(model.vehicle, g.Kp, g.kinematics, ref, xr);
+    const control::OuterLoopOutput<double> ol =
+        control::iol_outer_loop(model.vehicle, g.Kp, g.kinematics, ref, xr, {}, g.k_lateral);
     p.vxd_mps = ol.vd[0];
     p.wd_radps = ol.vd[2];
     p.phi = excitation(g, ol.vd[0], ol.vd[2]);

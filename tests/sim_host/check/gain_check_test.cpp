@@ -128,6 +128,39 @@ TEST(GainCheck, StraightLineClosedLoopEigenvalues) {
   for (int i = 0; i < 6; ++i) DOUBLES_EQUAL(expected[i], re[static_cast<std::size_t>(i)], 1e-3 * (1 + std::fabs(expected[i])));
 }
 
+TEST(GainCheck, LateralFeedbackRestoresTheLateralModeOnAStraightLine) {
+  // As above, with k_lateral > 0 and the exact point kinematics (so that y of (26) decays exactly, decoupled).
+  // On y = 0, vx = v_xd and omega = omega_d = -kp_theta p~_theta - k_lateral v l; p~x decays at -kp_x, and the
+  // lateral error l of z, the heading error and the lateral velocity obey (body and world frames agree at theta = 0)
+  //   l_dot = v p~_theta + vy + d0 omega,   p~_theta_dot = omega,   vy_dot = -v omega - mu g beta vy,
+  // with the friction's slope as above (dF_y/domega = 0 at zero slip). Its three eigenvalues, with -K0's and -kp_x,
+  // are the six of the full plant's Jacobian. Without vy this is s^2 + (kp_theta + d0 k v) s + k v^2 (the law's
+  // comment).
+  const sim::Scenario sc = straight_line(
+      "{Kp: [4, 5, 6], K0: [15, 20], alpha1: 2, alpha2: 0, k11: 100, k12: -10, k22: 100, kinematics: exact, "
+      "k_lateral: 2.5}");
+  trajectory::AnyTrajectory<double> any;
+  CHECK_TRUE(any.init(sc.robot.trajectory).ok());
+  const std::vector<std::complex<double>> ev =
+      sim::closed_loop_eigenvalues(sc.controller_model(), sc.robot.controllers.iol, any.sample(2.0));
+  const double v = 1, kth = 6, k = 2.5, d0 = sc.controller_model().vehicle.d0_m, slope = 0.9 * 9.81 * 100;
+  const double w_l = -k * v, w_th = -kth;  // omega = w_l l + w_th p~_theta
+  Eigen::Matrix3d A;                        // states (l, p~_theta, vy)
+  A << d0 * w_l, v + d0 * w_th, 1,  //
+      w_l, w_th, 0,                 //
+      -v * w_l, -v * w_th, -slope;
+  const Eigen::Vector3cd reduced = A.eigenvalues();
+  std::vector<std::complex<double>> expected = {-15.0, -20.0, -4.0, reduced[0], reduced[1], reduced[2]};
+  CHECK_EQUAL(expected.size(), ev.size());
+  for (const std::complex<double>& z : expected) {
+    double nearest = 1e300;
+    for (const std::complex<double>& e : ev) nearest = std::min(nearest, std::abs(e - z));
+    DOUBLES_EQUAL(0.0, nearest, 1e-3 * (1 + std::abs(z)));
+  }
+  // No marginal mode left: the slowest is near -k v^2 / (kp_theta + d0 k v) = -0.39 1/s.
+  for (const std::complex<double>& e : ev) CHECK(e.real() < -0.3);
+}
+
 TEST(GainCheck, ExcitationIsFlaggedOnlyWhereTheFrictionDoesNotDampEtaEither) {
   // A straight line with alpha2 = 0: omega_d = 0, so phi of (43) is 0 throughout. With mu_hat = 0.9 the lateral
   // slope of (6) damps eta at a = -mu g beta (tanh' = 1 at zero slip): the report says (43) is short and not

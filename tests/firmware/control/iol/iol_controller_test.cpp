@@ -155,6 +155,39 @@ TEST(IolOuterLoop, DesiredVelocityRateMatchesFiniteDifferenceWithExactKinematics
   for (int i = 0; i < 3; ++i) DOUBLES_EQUAL(fd[i], ol.vd_dot[i], 1e-5);
 }
 
+// The lateral feedback: omega_d moves by -k_lateral v_r l (hand-computed from the pose error and the reference's
+// velocity), and v_d_dot stays the derivative of v_d, with the limits off and on (smooth saturation of the whole
+// correction).
+TEST(IolOuterLoop, LateralFeedbackTurnsTowardsThePathAndKeepsTheExactRate) {
+  const model::VehicleParams<double> vp;
+  const Eigen::Matrix3d Kp = Eigen::Vector3d(4, 3, 2).asDiagonal();
+  const auto x0 = state(0.5, -0.2, 0.3, 2.0, 0.4, -0.8);
+  const double t0 = 3.0, h = 1e-5, k_lateral = 3;
+  const model::FrictionCoefficients<double> c{};
+  for (const bool limited : {false, true}) {
+    const control::OuterLoopLimits<double> limits{limited, 0.4, 0.3};
+    auto vd_at = [&](double dt) {
+      model::StateVector<double> x = x0;
+      const auto d = model::state_derivative(vp, c, x0, 0.0, 0.0);
+      for (int i = 0; i < 3; ++i) x[i] += dt * d[i];
+      return control::iol_outer_loop(vp, Kp, PointKinematics::kExact, ref_at(t0 + dt), x, limits, k_lateral).vd;
+    };
+    const auto ol = control::iol_outer_loop(vp, Kp, PointKinematics::kExact, ref_at(t0), x0, limits, k_lateral);
+    const Eigen::Vector3d fd = (vd_at(h) - vd_at(-h)) / (2 * h);
+    for (int i = 0; i < 3; ++i) DOUBLES_EQUAL(fd[i], ol.vd_dot[i], 1e-5);
+    if (!limited) {
+      const auto ref = ref_at(t0);
+      const double thr = ref.p[2], th = x0[model::kTheta];
+      const Eigen::Vector3d pt = model::point_pose(vp, x0) - ref.p;
+      const double l = -std::sin(th) * pt[0] + std::cos(th) * pt[1];  // in the robot's frame
+      const double vr = std::cos(thr) * ref.dp[0] + std::sin(thr) * ref.dp[1];
+      const auto plain = control::iol_outer_loop(vp, Kp, PointKinematics::kExact, ref, x0);
+      DOUBLES_EQUAL(-k_lateral * vr * l, ol.vd[2] - plain.vd[2], 1e-12);
+      CHECK(std::fabs(k_lateral * vr * l) > 1e-2);
+    }
+  }
+}
+
 TEST(IolOuterLoop, PaperKinematicsMissTheD0OmegaTerm) {
   // The paper's (17) treats z as moving with R*(theta) v; its v_d_dot then differs from the true rate by
   // Kp R*^T (0, d0 omega, 0)-type terms: nonzero whenever omega != 0.

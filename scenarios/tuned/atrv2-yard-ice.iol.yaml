@@ -1,24 +1,26 @@
 # command: skid-sim tune scenarios/atrv2-yard-ice.yaml --controller iol --mode firmware --evals 100 --seed 1 --quiet --start scenarios/gains/iol-paper-40.yaml --out scenarios/tuned/atrv2-yard-ice.iol.yaml
-# cost: mean over the scenarios; hand-set 0.12824, tuned 0.111806 (100 evaluations, 60 in the global stage)
+# cost: mean over the scenarios; hand-set 0.12824, tuned 0.0478502 (100 evaluations, 60 in the global stage)
 # start: scenarios/gains/iol-paper-40.yaml, cost 0.138994
-# atrv2-yard-ice: RMS |p~_xy| hand-set 0.124582 m, tuned 0.108112 m (0.867799 x); cost 0.12824 -> 0.111806
-# controllers.iol.Kp[0][0]: 4 -> 3.43735 in [0.4, 400] (log); start 40
-# controllers.iol.Kp[1][1]: 4 -> 1.51616 in [0.4, 400] (log); start 40
-# controllers.iol.Kp[2][2]: 4 -> 4.09425 in [0.4, 400] (log); start 40
-# controllers.iol.K0[0][0]: 15 -> 14.6727 in [1.5, 400] (log); start 40
-# controllers.iol.K0[1][1]: 15 -> 15.0036 in [1.5, 400] (log); start 40
-# controllers.iol.k12: -10 -> -9.92405 in [-100, 100]; start -10
-# controllers.iol.alpha1: 2 -> 1.82391 in [0.2, 20] (log); start 2
+# atrv2-yard-ice: RMS |p~_xy| hand-set 0.124582 m, tuned 0.0438341 m (0.35185 x); cost 0.12824 -> 0.0478502
+# controllers.iol.Kp[0][0]: 4 -> 35.9086 in [0.4, 400] (log); start 40
+# controllers.iol.Kp[1][1]: 4 -> 28.5485 in [0.4, 400] (log); start 40
+# controllers.iol.Kp[2][2]: 4 -> 0.890797 in [0.4, 400] (log); start 40
+# controllers.iol.K0[0][0]: 15 -> 272.569 in [1.5, 400] (log); start 40
+# controllers.iol.K0[1][1]: 15 -> 18.5896 in [1.5, 400] (log); start 40
+# controllers.iol.k12: -10 -> -3.06681 in [-100, 100]; start -10
+# controllers.iol.alpha1: 2 -> 1.48158 in [0.2, 20] (log); start 2
+# controllers.iol.k_lateral: 0 -> 2.61761 in [0, 10]; start 0
 controllers:
   iol:
-    Kp: [3.4373517426090285, 1.5161622590185688, 4.094250240260303]
-    K0: [14.672675421038283, 15.003638493745807]
+    Kp: [35.908559636985004, 28.54846842714395, 0.8907972334948335]
+    K0: [272.5685363644031, 18.589608673926037]
     k11: 100
-    k12: -9.924048322309304
+    k12: -3.066807942962541
     k22: 100
-    alpha1: 1.8239065084825503
+    alpha1: 1.481580457958547
     alpha2: 0
     det_min: 1.0e-09
+    k_lateral: 2.6176071902069094
     kinematics: paper
     correction_limit_mps: 1
     correction_limit_radps: 1

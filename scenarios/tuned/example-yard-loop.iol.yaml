@@ -1,23 +1,25 @@
 # command: skid-sim tune scenarios/example-yard-loop.yaml --controller iol --mode firmware --evals 150 --seed 1 --quiet --out scenarios/tuned/example-yard-loop.iol.yaml
-# cost: mean over the scenarios; hand-set 0.164369, tuned 0.0616456 (150 evaluations, 98 in the global stage)
-# yard-loop: RMS |p~_xy| hand-set 0.151309 m, tuned 0.0527271 m (0.348472 x); cost 0.164369 -> 0.0616456
-# controllers.iol.Kp[0][0]: 40 -> 4.08162 in [4, 400] (log)
-# controllers.iol.Kp[1][1]: 40 -> 6.02928 in [4, 400] (log)
-# controllers.iol.Kp[2][2]: 40 -> 5.27508 in [4, 400] (log)
-# controllers.iol.K0[0][0]: 40 -> 30.6563 in [4, 400] (log)
-# controllers.iol.K0[1][1]: 40 -> 23.463 in [4, 400] (log)
-# controllers.iol.k12: -10 -> 82.7915 in [-100, 100]
-# controllers.iol.alpha1: 2 -> 0.485553 in [0.2, 20] (log)
+# cost: mean over the scenarios; hand-set 0.164369, tuned 0.0352245 (150 evaluations, 90 in the global stage)
+# yard-loop: RMS |p~_xy| hand-set 0.151309 m, tuned 0.0260571 m (0.172211 x); cost 0.164369 -> 0.0352245
+# controllers.iol.Kp[0][0]: 40 -> 36.0784 in [4, 400] (log)
+# controllers.iol.Kp[1][1]: 40 -> 19.7699 in [4, 400] (log)
+# controllers.iol.Kp[2][2]: 40 -> 4 in [4, 400] (log)
+# controllers.iol.K0[0][0]: 40 -> 36.0336 in [4, 400] (log)
+# controllers.iol.K0[1][1]: 40 -> 20.8104 in [4, 400] (log)
+# controllers.iol.k12: -10 -> 53.3351 in [-100, 100]
+# controllers.iol.alpha1: 2 -> 3.02971 in [0.2, 20] (log)
+# controllers.iol.k_lateral: 0 -> 10 in [0, 10]
 controllers:
   iol:
-    Kp: [4.081620839138388, 6.029278573593967, 5.275084251606643]
-    K0: [30.656258051835234, 23.46302764557015]
+    Kp: [36.07839703545489, 19.76991864907004, 4]
+    K0: [36.03362730074745, 20.8103997305339]
     k11: 100
-    k12: 82.79153288984182
+    k12: 53.33511431611808
     k22: 100
-    alpha1: 0.48555288218982096
+    alpha1: 3.029709965239221
     alpha2: 0
     det_min: 1.0e-09
+    k_lateral: 10
     kinematics: paper
     correction_limit_mps: 1
     correction_limit_radps: 1

@@ -54,7 +54,7 @@ double to_unit(const TuneKey& k, double v) {
   return std::clamp(u, 0.0, 1.0);
 }
 
-const char* kIolKeys[] = {"Kp[0][0]", "Kp[1][1]", "Kp[2][2]", "K0[0][0]", "K0[1][1]", "k12", "alpha1"};
+const char* kIolKeys[] = {"Kp[0][0]", "Kp[1][1]", "Kp[2][2]", "K0[0][0]", "K0[1][1]", "k12", "alpha1", "k_lateral"};
 const char* kDflKeys[] = {"Kp[0][0]", "Kp[1][1]", "Kv[0][0]", "Kv[1][1]", "Ka[0][0]", "Ka[1][1]"};
 const char* kBacksteppingKeys[] = {"k1", "k2", "k3", "k4", "k6"};
 

@@ -107,9 +107,10 @@ class UnitCube {
 };
 
 /// The default keys of a controller and their boxes: the gains of its table (IOL: the diagonals of Kp and K0,
-/// k12, alpha1; DFL: the diagonals of Kp, Kv, Ka; backstepping: k1, k2, k3, k4, k6), each box the decade on either
-/// side of the scenario's value within the table's interval ([v / 10, 10 v]; k12: [-10 |v|, 10 |v|]). With a start
-/// (TuneSpec::start's scenario), each box spans both values: [min(v, s) / 10, 10 max(v, s)], k12 [-10 a, 10 a] with
+/// k12, alpha1, k_lateral; DFL: the diagonals of Kp, Kv, Ka; backstepping: k1, k2, k3, k4, k6), each box the decade
+/// on either side of the scenario's value within the table's interval ([v / 10, 10 v]; a gain that is 0 or signed,
+/// k12 or k_lateral = 0: [-10 a, 10 a] with a = max(1, |v|), cut to the table's interval, so [0, 10] for k_lateral =
+/// 0). With a start (TuneSpec::start's scenario), each box spans both values: [min(v, s) / 10, 10 max(v, s)], and
 /// a = max(1, |v|, |s|).
 std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind kind, const Scenario* start = nullptr);
 

@@ -1,8 +1,9 @@
 // The range analysis of docs/fixed-point.md, checked: over the operating envelope stated there (section
 // "Envelope"), every named intermediate of the IOL, DFL and backstepping laws stays within its documented
 // bound (evaluated in double at the envelope's corners and inside it), and the Q31.32 controllers then
-// count no saturation and agree with double to the rounding of the format. Driven beyond the envelope
-// until a signal leaves the format's range, each controller reports the saturation.
+// count no saturation and agree with double to the rounding of the format; the IOL with its lateral feedback too
+// (k_lateral, outside the table's analysis). Driven beyond the envelope until a signal leaves the format's range,
+// each controller reports the saturation.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -135,8 +136,8 @@ constexpr int kInputs = 17 + control::kMaxControllerStates + 10;
 // The gains are rounded too: the entries of each gain set, by index (nullptr past the last).
 double* gain_at(control::IolGains<double>& g, int j) {
   double* const p[] = {&g.Kp(0, 0), &g.Kp(1, 1), &g.Kp(2, 2), &g.K0(0, 0), &g.K0(1, 1), &g.k11, &g.k12, &g.k22,
-                       &g.alpha1, &g.alpha2};
-  return j < 10 ? p[j] : nullptr;
+                       &g.alpha1, &g.alpha2, &g.k_lateral};
+  return j < 11 ? p[j] : nullptr;
 }
 double* gain_at(control::DflGains<double>& g, int j) {
   double* const p[] = {&g.Kp(0, 0), &g.Kp(1, 1), &g.Kv(0, 0), &g.Kv(1, 1), &g.Ka(0, 0), &g.Ka(1, 1), &g.vx_min_mps};
@@ -194,48 +195,40 @@ void check_fixed_agrees(const CQ& cq, const CD& cd, const Case& c, const XcD& xc
 
 constexpr int kSamples = 40000;
 
-}  // namespace
-
-TEST_GROUP(FixedPointRange){};
-
-TEST(FixedPointRange, IolIntermediatesStayWithinTheirBounds) {
-  Signal s[] = {{"p(x) = point pose", 1.0001e4},   {"p_tilde", 0.5 + 1e-9},    {"rhs = dp - Kp p_tilde", 29 + 1e-6},
-                {"v_d", 45},                       {"v_d_dot", 800},           {"e", 48},
-                {"friction Rx, Fy, Mr", 2277},     {"f", 840},                 {"K (k13, k23)", 2.09e4},
-                {"K_dot", 3.64e5},                 {"y = K e", 1.02e6},        {"K f", 1.76e7},
-                {"K_dot e", 1.75e7},               {"K0 y", 5.1e7},            {"bracket k11 k22 + k12^2", 4.25e4},
-                {"(K G)^-1 entries", 11.61},       {"u = (F1, F2)", 1.0e9, 0}};
-  Sampler r;
-  double worst = 0;
-  for (int n = 0; n < kSamples; ++n) {
-    const Case c = sample_case(r);
-    control::IolGains<double> g;  // envelope of the gains: docs/fixed-point.md
-    g.Kp = Eigen::Vector3d(r.corner(1, 50), r.corner(1, 50), r.corner(1, 50)).asDiagonal();
-    g.K0 = Eigen::Vector2d(r.corner(1, 50), r.corner(1, 50)).asDiagonal();
-    g.k11 = r.corner(10, 200);
-    g.k22 = r.corner(10, 200);
-    g.k12 = r.sym(50);
-    g.alpha1 = r.corner(0, 2);
-    g.alpha2 = r.corner(0, 2);
-    g.kinematics = r.uniform(0, 1) < 0.5 ? control::PointKinematics::kPaper : control::PointKinematics::kExact;
-    const model::VehicleParams<double>& vp = c.model.vehicle;
-    const auto ol = control::iol_outer_loop(vp, g.Kp, g.kinematics, c.ref, c.x);
-    const double vx = c.x[3], vy = c.x[4], w = c.x[5];
-    const Eigen::Vector3d e(vx - ol.vd[0], w - ol.vd[2], vy - ol.vd[1]);
-    const auto fr = model::dissipative_forces(vp, c.model.estimates, vx, vy, w);
-    const double m = vp.mass_kg, J = vp.inertia_kgm2;
-    const Eigen::Vector3d f(vy * w - fr.Rx_n / m - ol.vd_dot[0], -fr.Mr_nm / J - ol.vd_dot[2],
-                            -vx * w - fr.Fy_n / m - ol.vd_dot[1]);
-    const auto K = control::iol_output_gain(g, ol.vd[0], ol.vd[2]);
-    const auto K_dot = control::iol_output_gain_rate(g, ol.vd_dot[0], ol.vd_dot[2]);
-    const Eigen::Vector2d y = K * e;
-    const double bracket = g.k11 * g.k22 + g.k12 * g.k12;
-    Eigen::Matrix2d kg_inv;
-    kg_inv << g.k22 * m, -g.k12 * m, g.k12 * J, g.k11 * J;
-    kg_inv /= bracket;
-    control::IolController<double> cd(c.model, g);
-    control::IolController<Q> cq(c.model.cast<Q>(), g.cast<Q>());
-    const auto u = cd.evaluate(c.ref, c.x, control::TrackingController<double>::State::Zero(), nullptr).u;
+/// One sample of the IOL over the envelope: the named intermediates into s (nullptr: not recorded), the Q31.32
+/// law against double into worst; k_lateral drawn in [0, k_lateral_max] when that is positive, else 0. Returns the
+/// largest |u| of the double law.
+double iol_sample(Sampler& r, double k_lateral_max, Signal* s, double& worst) {
+  const Case c = sample_case(r);
+  control::IolGains<double> g;  // envelope of the gains: docs/fixed-point.md
+  g.Kp = Eigen::Vector3d(r.corner(1, 50), r.corner(1, 50), r.corner(1, 50)).asDiagonal();
+  g.K0 = Eigen::Vector2d(r.corner(1, 50), r.corner(1, 50)).asDiagonal();
+  g.k11 = r.corner(10, 200);
+  g.k22 = r.corner(10, 200);
+  g.k12 = r.sym(50);
+  g.alpha1 = r.corner(0, 2);
+  g.alpha2 = r.corner(0, 2);
+  g.kinematics = r.uniform(0, 1) < 0.5 ? control::PointKinematics::kPaper : control::PointKinematics::kExact;
+  if (k_lateral_max > 0) g.k_lateral = r.corner(0, k_lateral_max);
+  const model::VehicleParams<double>& vp = c.model.vehicle;
+  const auto ol = control::iol_outer_loop(vp, g.Kp, g.kinematics, c.ref, c.x, {}, g.k_lateral);
+  const double vx = c.x[3], vy = c.x[4], w = c.x[5];
+  const Eigen::Vector3d e(vx - ol.vd[0], w - ol.vd[2], vy - ol.vd[1]);
+  const auto fr = model::dissipative_forces(vp, c.model.estimates, vx, vy, w);
+  const double m = vp.mass_kg, J = vp.inertia_kgm2;
+  const Eigen::Vector3d f(vy * w - fr.Rx_n / m - ol.vd_dot[0], -fr.Mr_nm / J - ol.vd_dot[2],
+                          -vx * w - fr.Fy_n / m - ol.vd_dot[1]);
+  const auto K = control::iol_output_gain(g, ol.vd[0], ol.vd[2]);
+  const auto K_dot = control::iol_output_gain_rate(g, ol.vd_dot[0], ol.vd_dot[2]);
+  const Eigen::Vector2d y = K * e;
+  const double bracket = g.k11 * g.k22 + g.k12 * g.k12;
+  Eigen::Matrix2d kg_inv;
+  kg_inv << g.k22 * m, -g.k12 * m, g.k12 * J, g.k11 * J;
+  kg_inv /= bracket;
+  control::IolController<double> cd(c.model, g);
+  control::IolController<Q> cq(c.model.cast<Q>(), g.cast<Q>());
+  const auto u = cd.evaluate(c.ref, c.x, control::TrackingController<double>::State::Zero(), nullptr).u;
+  if (s != nullptr) {
     s[0].take_all(model::point_pose(vp, c.x).head<2>());
     s[1].take_all(ol.p_tilde);
     s[2].take_all(Eigen::Vector3d(c.ref.dp - g.Kp * ol.p_tilde));
@@ -253,16 +246,45 @@ TEST(FixedPointRange, IolIntermediatesStayWithinTheirBounds) {
     s[14].take(bracket);
     s[15].take_all(kg_inv);
     s[16].take_all(u);
-    // The entries of (K G)^-1 are rounded (2^-33) before and after the division by det(K G), then multiply
-    // w = -K f - K_dot e - K0 y; det(K G) itself is rounded and divides u.
-    const Eigen::Vector2d w_sum = -K * f - K_dot * e - g.K0 * y;
-    const double det_kg = bracket / (m * J);
-    const double internal = std::ldexp(1.0, -33) * (4 * w_sum.cwiseAbs().sum() * (1 + 1 / det_kg) +
-                                                     4 * u.cwiseAbs().maxCoeff() / det_kg);
-    check_fixed_agrees(cq, cd, c, control::TrackingController<double>::State::Zero(), worst, internal);
   }
+  // The entries of (K G)^-1 are rounded (2^-33) before and after the division by det(K G), then multiply
+  // w = -K f - K_dot e - K0 y; det(K G) itself is rounded and divides u.
+  const Eigen::Vector2d w_sum = -K * f - K_dot * e - g.K0 * y;
+  const double det_kg = bracket / (m * J);
+  const double internal = std::ldexp(1.0, -33) * (4 * w_sum.cwiseAbs().sum() * (1 + 1 / det_kg) +
+                                                   4 * u.cwiseAbs().maxCoeff() / det_kg);
+  check_fixed_agrees(cq, cd, c, control::TrackingController<double>::State::Zero(), worst, internal);
+  return u.cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
+TEST_GROUP(FixedPointRange){};
+
+TEST(FixedPointRange, IolIntermediatesStayWithinTheirBounds) {
+  Signal s[] = {{"p(x) = point pose", 1.0001e4},   {"p_tilde", 0.5 + 1e-9},    {"rhs = dp - Kp p_tilde", 29 + 1e-6},
+                {"v_d", 45},                       {"v_d_dot", 800},           {"e", 48},
+                {"friction Rx, Fy, Mr", 2277},     {"f", 840},                 {"K (k13, k23)", 2.09e4},
+                {"K_dot", 3.64e5},                 {"y = K e", 1.02e6},        {"K f", 1.76e7},
+                {"K_dot e", 1.75e7},               {"K0 y", 5.1e7},            {"bracket k11 k22 + k12^2", 4.25e4},
+                {"(K G)^-1 entries", 11.61},       {"u = (F1, F2)", 1.0e9, 0}};
+  Sampler r;
+  double worst = 0;
+  for (int n = 0; n < kSamples; ++n) iol_sample(r, 0, s, worst);
   report_and_check(s, static_cast<int>(sizeof s / sizeof s[0]));
   std::printf("\n  IOL fixed vs double: worst |du| / tolerance = %.3g", worst);
+  CHECK(worst <= 1.0);
+}
+
+// The lateral feedback (k_lateral in [0, 10] 1/m^2, the tuner's default box) outside the table's analysis
+// (docs/fixed-point.md): the Q31.32 law does not saturate over the envelope and agrees with double.
+TEST(FixedPointRange, IolWithLateralFeedbackAgreesWithDoubleWithoutSaturation) {
+  Sampler r;
+  double worst = 0, u_max = 0;
+  for (int n = 0; n < kSamples; ++n) u_max = std::max(u_max, iol_sample(r, 10, nullptr, worst));
+  std::printf("\n  IOL with k_lateral: largest |u| %.3g (2^31 = %.3g); fixed vs double: worst |du| / tolerance = %.3g",
+              u_max, std::ldexp(1.0, 31), worst);
+  CHECK(u_max < std::ldexp(1.0, 31));
   CHECK(worst <= 1.0);
 }
 

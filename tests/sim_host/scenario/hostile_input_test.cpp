@@ -12,6 +12,7 @@
 #include "config_file/robot_file.hpp"
 #include "config_file/yaml_params.hpp"
 #include "scenario/scenario_parser.hpp"
+#include "support/temp_dir.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -43,11 +44,6 @@ std::string error_of_file(const std::string& path) {
   return "";
 }
 
-std::string temp_dir() {
-  char tmpl[] = "/tmp/skid_hostile_XXXXXX";
-  return mkdtemp(tmpl);
-}
-
 void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 }  // namespace
@@ -56,13 +52,15 @@ TEST_GROUP(HostileFiles){};
 
 TEST(HostileFiles, TheBaseFileLoads) {
   STRCMP_EQUAL("", error_of_text(kBase).c_str());
-  const std::string dir = temp_dir();
+  const skid::test::TempDir tmp("hostile");
+  const std::string& dir = tmp.path();
   write(dir + "/ok.yaml", kBase);
   STRCMP_EQUAL("", error_of_file(dir + "/ok.yaml").c_str());
 }
 
 TEST(HostileFiles, OnlyRegularFilesAreRead) {
-  const std::string dir = temp_dir();
+  const skid::test::TempDir tmp("hostile");
+  const std::string& dir = tmp.path();
   // A FIFO without a writer: opening must not wait for one, and nothing is read.
   const std::string fifo = dir + "/fifo.yaml";
   CHECK_EQUAL(0, mkfifo(fifo.c_str(), 0600));
@@ -75,7 +73,8 @@ TEST(HostileFiles, OnlyRegularFilesAreRead) {
 }
 
 TEST(HostileFiles, AFileOverTheSizeLimitIsRefusedBeforeItIsRead) {
-  const std::string dir = temp_dir();
+  const skid::test::TempDir tmp("hostile");
+  const std::string& dir = tmp.path();
   std::string big = kBase;
   while (big.size() <= skid::config_file::kMaxConfigFileBytes) big += "# padding padding padding padding padding\n";
   write(dir + "/big.yaml", big);
@@ -174,7 +173,8 @@ TEST(HostileFiles, ANameTooLongForAnOutputFileNameIsRefused) {
 }
 
 TEST(HostileFiles, AFileCutOffMidLineIsRefused) {
-  const std::string dir = temp_dir();
+  const skid::test::TempDir tmp("hostile");
+  const std::string& dir = tmp.path();
   write(dir + "/cut.yaml", kBase + "vehicle: {mass_kg: 11");
   STRCMP_CONTAINS("cut.yaml: the last line (line 5) does not end with a newline", error_of_file(dir + "/cut.yaml").c_str());
   // Cut between keys: the required keys that follow are missing.
@@ -189,7 +189,8 @@ TEST(HostileFiles, DuplicateKeysInNestedMappingsAndAcrossTheInclude) {
                   error_of_text(kBase + "controllers:\n  iol:\n    k11: 100\n    k11: 50\n").c_str());
   STRCMP_CONTAINS("terrain.mu: given twice in this mapping",
                   error_of_text(kBase + "terrain: {type: constant, mu: 0.9, mu: 0.8}\n").c_str());
-  const std::string dir = temp_dir();
+  const skid::test::TempDir tmp("hostile");
+  const std::string& dir = tmp.path();
   write(dir + "/robot.yaml", "name: r\nduration_s: 5\ntrajectory: {type: sine}\nvehicle: {a_m: 0.4, a_m: 0.5}\n");
   write(dir + "/s.yaml", "robot: robot.yaml\ninitial_state: {vx_mps: 1}\n");
   STRCMP_CONTAINS("robot.yaml: vehicle.a_m: given twice in this mapping", error_of_file(dir + "/s.yaml").c_str());
@@ -206,7 +207,8 @@ TEST(HostileFiles, ARunTooShortOrALogTooLongIsRefused) {
 }
 
 TEST(HostileFiles, TheRobotFileLoaderHasTheSameLimits) {
-  const std::string dir = temp_dir();
+  const skid::test::TempDir tmp("hostile");
+  const std::string& dir = tmp.path();
   const std::string robot = "name: r\nduration_s: 5\ntrajectory: {type: sine}\n";
   auto error_of_robot = [](const std::string& path) {
     try {

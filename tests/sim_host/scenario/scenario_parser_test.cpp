@@ -15,6 +15,7 @@
 #include "config_file/yaml_params.hpp"
 #include "scenario/scenario_parser.hpp"
 #include "support/param_support.hpp"
+#include "support/temp_dir.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -137,14 +138,6 @@ TEST(ScenarioParser, NotANumberAndMissingFile) {
 
 namespace {
 
-/// A fresh directory for the files of one test.
-std::string temp_dir() {
-  char tmpl[] = "/tmp/scenario_test.XXXXXX";
-  const char* d = ::mkdtemp(tmpl);
-  CHECK_TRUE(d != nullptr);
-  return d;
-}
-
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 /// The scenario's own keys (everything but the robot part) as YAML.
@@ -165,7 +158,9 @@ const char* const kBuiltIn[] = {"paper-circle-w1", "paper-circle-w2", "paper-cir
 }  // namespace
 
 TEST(ScenarioParser, AnIncludedRobotFileGivesTheSameScenarioAsTheEmbeddedKeys) {
-  const std::string dir = temp_dir();
+  const skid::test::TempDir tmp("scenario");
+  const std::string& dir = tmp.path();
+  CHECK_FALSE(dir.empty());
   for (const char* name : kBuiltIn) {
     skid::sim::Scenario embedded = skid::sim::load_scenario(std::string(SKID_SOURCE_DIR "/scenarios/") + name + ".yaml");
     write(dir + "/robot.yaml", skid::config_file::robot_config_yaml(embedded.robot, "test"));
@@ -179,7 +174,9 @@ TEST(ScenarioParser, AnIncludedRobotFileGivesTheSameScenarioAsTheEmbeddedKeys) {
 }
 
 TEST(ScenarioParser, RobotKeysGivenInBothFilesAreAnErrorNamingBoth) {
-  const std::string dir = temp_dir();
+  const skid::test::TempDir tmp("scenario");
+  const std::string& dir = tmp.path();
+  CHECK_FALSE(dir.empty());
   write(dir + "/robot.yaml", "name: r\nduration_s: 5\ntrajectory: {type: sine}\nvehicle:\n  mass_kg: 100\n");
   write(dir + "/a.yaml", "robot: robot.yaml\ninitial_state: {vx_mps: 1}\nvehicle: {mass_kg: 90}\n");
   try {

@@ -12,6 +12,7 @@
 #include "sim/controller_factory.hpp"
 #include "sim/error_accumulator.hpp"
 #include "sim/run.hpp"
+#include "support/temp_dir.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -29,12 +30,6 @@ std::string slurp(const std::string& path) {
 
 sim::Scenario builtin(const char* name) { return sim::load_scenario(std::string(SKID_SOURCE_DIR "/scenarios/") + name + ".yaml"); }
 
-std::string temp_dir(const char* tag) {
-  char tmpl[128];
-  std::snprintf(tmpl, sizeof tmpl, "/tmp/skid_%s_XXXXXX", tag);
-  return mkdtemp(tmpl);
-}
-
 }  // namespace
 
 TEST_GROUP(Run){};
@@ -45,7 +40,8 @@ TEST(Run, TwoRunsWriteIdenticalBytes) {
   sc.metrics.rms_window_s[1] = 3.0;
   for (sim::Mode mode : {sim::Mode::kPaper, sim::Mode::kFirmware})
     for (auto kind : {control::ControllerKind::kIol, control::ControllerKind::kDfl, control::ControllerKind::kBackstepping}) {
-      const std::string a = temp_dir("a"), b = temp_dir("b");
+      const test::TempDir dir_a("a"), dir_b("b");
+      const std::string &a = dir_a.path(), &b = dir_b.path();
       const auto ra = sim::run_one(sc, kind, mode, a);
       const auto rb = sim::run_one(sc, kind, mode, b);
       const std::string ca = slurp(ra.control_csv), cb = slurp(rb.control_csv);

@@ -1,5 +1,5 @@
-# command: skid-sim tune scenarios/atrv2-poly.yaml scenarios/atrv2-sine.yaml scenarios/atrv2-yard-ice.yaml out/tune-joint/training/poly-fast-mu05.yaml out/tune-joint/training/poly-fr015.yaml out/tune-joint/training/poly-heavy-ahead-fr019.yaml out/tune-joint/training/poly-heavy-right-fr019.yaml out/tune-joint/training/poly-mu04.yaml out/tune-joint/training/poly-mu05-heading.yaml out/tune-joint/training/poly-mu055-light-offset.yaml out/tune-joint/training/poly-mu07-offset.yaml out/tune-joint/training/poly-mu11-offset.yaml out/tune-joint/training/poly-mu115-heavy.yaml out/tune-joint/training/poly-mu117-heavy-offset.yaml out/tune-joint/training/sine-mu06-04.yaml out/tune-joint/training/yard-mu06.yaml --controller dfl --mode firmware --evals 200 --seed 1 --quiet --joint ratio-mean --start scenarios/gains/dfl-paper-tables.yaml --out scenarios/tuned/joint.dfl.yaml
-# cost: mean ratio to each scenario's own gains, none above 1 over the scenarios; hand-set 1, tuned 1 (200 evaluations, 121 in the global stage)
+# command: skid-sim tune scenarios/atrv2-poly.yaml scenarios/atrv2-sine.yaml scenarios/atrv2-yard-ice.yaml out/tune-joint/training/poly-fast-mu05.yaml out/tune-joint/training/poly-fr015.yaml out/tune-joint/training/poly-heavy-ahead-fr019.yaml out/tune-joint/training/poly-heavy-right-fr019.yaml out/tune-joint/training/poly-mu04.yaml out/tune-joint/training/poly-mu05-heading.yaml out/tune-joint/training/poly-mu055-light-offset.yaml out/tune-joint/training/poly-mu07-offset.yaml out/tune-joint/training/poly-mu11-offset.yaml out/tune-joint/training/poly-mu115-heavy.yaml out/tune-joint/training/poly-mu117-heavy-offset.yaml out/tune-joint/training/sine-mu06-04.yaml out/tune-joint/training/yard-mu06.yaml --controller dfl --mode firmware --evals 400 --seed 1 --quiet --joint ratio-mean --start scenarios/gains/dfl-paper-tables.yaml --out scenarios/tuned/joint.dfl.yaml
+# cost: mean ratio to each scenario's own gains, none above 1 over the scenarios; hand-set 1, tuned 1 (400 evaluations, 240 in the global stage)
 # start: scenarios/gains/dfl-paper-tables.yaml, cost 1.41565
 # atrv2-poly: RMS |p~_xy| hand-set 0.0139036 m, tuned 0.0139036 m (1 x); cost 0.0204731 -> 0.0204731; own gains RMS 0.0139036 m, cost 0.0204731
 # atrv2-sine: RMS |p~_xy| hand-set 0.131616 m, tuned 0.131616 m (1 x); cost 0.140192 -> 0.140192; own gains RMS 0.131616 m, cost 0.140192
@@ -25,7 +25,7 @@
 # controllers.dfl.Ka[1][1]: 9 -> 9 in [0.9, 130] (log); start 13
 controllers:
   dfl:
-    Kp: [27, 27]
-    Kv: [27, 27]
-    Ka: [9, 9]
+    Kp: [26.999999999999858, 26.999999999999257]
+    Kv: [26.999999999998465, 26.999999999998874]
+    Ka: [8.999999999999998, 8.999999999999726]
     vx_min_mps: 0.05

@@ -262,11 +262,12 @@ OuterLoopOutput<S> iol_outer_loop(const model::VehicleParams<S>& vp, const math:
   math::Vec3<S> c = Kp * o.p_tilde;
   math::Vec3<S> c_dot = Kp * p_tilde_dot;
   if (k_lateral != S(0)) {  // the lateral feedback (the file comment); skipped at 0, so (15) is computed as before
+    // l and l_dot: the lateral row of R*^T p~ in the robot's frame and of its derivative.
+    const S lat = (Rs.transpose() * o.p_tilde)[1];
+    const S lat_dot =
+        (Rs.transpose() * p_tilde_dot + math::rotation_star_inverse_rate(theta, omega) * o.p_tilde)[1];
     const S thr = ref.p[2], wr = ref.dp[2];
     const S cr = math::cos(thr), sr = math::sin(thr);
-    const S ct = math::cos(theta), st = math::sin(theta);
-    const S lat = -st * o.p_tilde[0] + ct * o.p_tilde[1];
-    const S lat_dot = -st * p_tilde_dot[0] + ct * p_tilde_dot[1] - omega * (ct * o.p_tilde[0] + st * o.p_tilde[1]);
     const S vr = cr * ref.dp[0] + sr * ref.dp[1];
     const S vr_dot = cr * ref.ddp[0] + sr * ref.ddp[1] + wr * (-sr * ref.dp[0] + cr * ref.dp[1]);
     c[2] += k_lateral * vr * lat;

@@ -87,9 +87,13 @@ void check_all_controllers(bool envelope = false) {
   CHECK(traj.init(cfg).ok());
   const skid::control::ControllerModel<S> model{};
   skid::control::IolController<S> iol(model, skid::control::IolGains<S>{});
+  skid::control::IolGains<S> lateral_gains;
+  lateral_gains.k_lateral = S(4);  // the lateral feedback's branch of the outer loop
+  skid::control::IolController<S> iol_lateral(model, lateral_gains);
   skid::control::DflController<S> dfl(model, skid::control::DflGains<S>{});
   skid::control::BacksteppingController<S> bs(model, skid::control::BacksteppingGains<S>{});
   LONGS_EQUAL(0, allocations_over_run<S>(iol, traj, envelope));
+  LONGS_EQUAL(0, allocations_over_run<S>(iol_lateral, traj, envelope));
   LONGS_EQUAL(0, allocations_over_run<S>(dfl, traj, envelope));
   LONGS_EQUAL(0, allocations_over_run<S>(bs, traj, envelope));
 }

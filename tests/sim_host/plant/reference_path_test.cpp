@@ -19,16 +19,35 @@ using namespace skid;
 
 namespace {
 
-double brute_force(const std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2d& z) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-    const Eigen::Vector2d ab = pts[i + 1] - pts[i];
-    const double len2 = ab.squaredNorm();
-    const double f = len2 > 0 ? std::clamp((z - pts[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (pts[i] + f * ab - z).squaredNorm());
+// Every segment of the polyline, scanned for the nearest. The segments' vectors and squared lengths are worked
+// out once, in plain doubles with the same operations in the same order as the path's own segment distance, so
+// the scan gives its bits at a fraction of the cost per query.
+class BruteForce {
+ public:
+  explicit BruteForce(const std::vector<Eigen::Vector2d>& pts) {
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const double abx = pts[i + 1].x() - pts[i].x(), aby = pts[i + 1].y() - pts[i].y();
+      segs_.push_back(Segment{pts[i].x(), pts[i].y(), abx, aby, abx * abx + aby * aby});
+    }
   }
-  return std::sqrt(best);
-}
+
+  double distance(const Eigen::Vector2d& z) const {
+    const double zx = z.x(), zy = z.y();
+    double best = std::numeric_limits<double>::infinity();
+    for (const Segment& s : segs_) {
+      const double f = s.len2 > 0 ? std::clamp(((zx - s.ax) * s.abx + (zy - s.ay) * s.aby) / s.len2, 0.0, 1.0) : 0.0;
+      const double dx = (s.ax + f * s.abx) - zx, dy = (s.ay + f * s.aby) - zy;
+      best = std::min(best, dx * dx + dy * dy);
+    }
+    return std::sqrt(best);
+  }
+
+ private:
+  struct Segment {
+    double ax, ay, abx, aby, len2;
+  };
+  std::vector<Segment> segs_;
+};
 
 // The scenario's path, its spline waypoints (if any) moved by shift_x_m.
 void check_scenario(const char* name, double shift_x_m = 0) {
@@ -43,6 +62,7 @@ void check_scenario(const char* name, double shift_x_m = 0) {
   std::vector<Eigen::Vector2d> pts;
   for (long long i = 0; i <= n; ++i) pts.push_back(traj.sample(t1 * static_cast<double>(i) / static_cast<double>(n)).p.head<2>());
   CHECK_EQUAL(pts.size(), path.points());
+  const BruteForce brute(pts);
 
   std::mt19937_64 rng(7);
   std::normal_distribution<double> near(0.0, 0.3), far(0.0, 20.0);
@@ -52,7 +72,7 @@ void check_scenario(const char* name, double shift_x_m = 0) {
     const double t = i < 1000 ? t1 * i / 1000.0 : when(rng);
     const Eigen::Vector2d off = i < 2000 ? Eigen::Vector2d(near(rng), near(rng)) : Eigen::Vector2d(far(rng), far(rng));
     const Eigen::Vector2d z = traj.sample(t).p.head<2>() + off;
-    CHECK_EQUAL(brute_force(pts, z), path.distance(z));
+    CHECK_EQUAL(brute.distance(z), path.distance(z));
   }
 
   // Moving points over the first 20 s at most, 2 ms of reference time per query: tracking with a slowly turning
@@ -71,14 +91,14 @@ void check_scenario(const char* name, double shift_x_m = 0) {
   for (int leg = 0; leg < 4; ++leg)
     for (double t = 0; t <= t_moving; t += 0.002) {
       const Eigen::Vector2d z = moving(t, leg);
-      CHECK_EQUAL(brute_force(pts, z), path.distance(z));
+      CHECK_EQUAL(brute.distance(z), path.distance(z));
     }
 
   // A non-finite point (a diverged run) answers infinity and leaves no trace on the next query.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   CHECK_FALSE(std::isfinite(path.distance(Eigen::Vector2d(nan, 0.0))));
   const Eigen::Vector2d z = moving(0.5 * t_moving, 0);
-  CHECK_EQUAL(brute_force(pts, z), path.distance(z));
+  CHECK_EQUAL(brute.distance(z), path.distance(z));
 }
 
 }  // namespace

@@ -157,6 +157,16 @@ TEST(HostileFiles, AMappingOrAListWhereAScalarBelongsNamesTheKey) {
   STRCMP_CONTAINS("robot: expected the name of a robot file", error_of_text(kBase + "robot: {a: 1}\n").c_str());
 }
 
+// A row of a table key (columns named in its parameter table) of the wrong length, or a number in its place,
+// names the row and the columns it must have.
+TEST(HostileFiles, ATableRowOfTheWrongShapeNamesTheRowAndItsColumns) {
+  const std::string head = "name: t\nduration_s: 5\ninitial_state: {vx_mps: 1}\ntrajectory: {type: spline, waypoints: ";
+  STRCMP_CONTAINS("test.yaml: trajectory.waypoints[1]: expected [t_s, x_m, y_m] (line 4)",
+                  error_of_text(head + "[[0, 0, 0], [1, 2], [2, 2, 0]]}\n").c_str());
+  STRCMP_CONTAINS("trajectory.waypoints[0]: expected [t_s, x_m, y_m]",
+                  error_of_text(head + "[3, [1, 2, 0], [2, 2, 0]]}\n").c_str());
+}
+
 TEST(HostileFiles, AMissingGridListIsNamed) {
   STRCMP_CONTAINS("test.yaml: terrain.mu_values: missing",
                   error_of_text(kBase + "terrain: {type: grid, x0_m: 0, y0_m: 0, dx_m: 1, dy_m: 1, nx: 2, ny: 2, "

@@ -310,7 +310,10 @@ class Reader {
       }
       if (!e.IsSequence() || e.size() != p.columns) {
         std::string shape = "[";
-        for (int c = 0; c < p.columns; ++c) shape += (c > 0 ? ", " : "") + std::string(p.column_info[c].key);
+        for (int c = 0; c < p.columns; ++c) {
+          if (c > 0) shape += ", ";
+          shape += p.column_info[c].key;
+        }
         fail(file, ep, "expected " + shape + "]", e);
       }
       for (int c = 0; c < p.columns; ++c)

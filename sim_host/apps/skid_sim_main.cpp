@@ -655,6 +655,12 @@ int cmd_merge(int argc, char** argv) {
                    static_cast<unsigned long long>(rows[i].run), rows[i].controller.c_str());
       return 2;
     }
+  // A shard left out (a failed job of the array, K counted from 1) would give percentiles of part of the sweep.
+  if (const std::string m = skid::sim::missing_rows(meta, rows); !m.empty()) {
+    std::fprintf(stderr, "skid-sim: merge: %s; nothing written (--shard K/N runs i %% N == K, K from 0 to "
+                 "N - 1)\n", m.c_str());
+    return 2;
+  }
   return write_sweep_report(out, meta, rows, plot);
 }
 

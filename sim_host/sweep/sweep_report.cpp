@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <sstream>
+#include <utility>
 
 namespace skid::sim {
 namespace {
@@ -124,6 +126,42 @@ std::string parse_sweep_csv(const std::string& text, SweepMeta& meta, std::vecto
   }
   if (!have_columns) return "no column line";
   return "";
+}
+
+std::string missing_rows(const SweepMeta& meta, const std::vector<SweepRow>& rows) {
+  if (meta.lines.empty()) return "no header line with the sweep's command";
+  const std::vector<std::string> words = split(meta.lines[0], ' ');
+  double runs = -1;
+  std::string controller_text;
+  for (std::size_t i = 0; i + 1 < words.size(); ++i) {
+    if (words[i] == "--runs" && !(to_double(words[i + 1], runs) && runs >= 1 && runs <= 1e9 && runs == std::floor(runs)))
+      runs = -1;  // 1e9: the bound of `skid-sim sweep --runs`
+    if (words[i] == "--controller") controller_text = words[i + 1];
+  }
+  const std::vector<std::string> controllers = controller_text.empty() ? std::vector<std::string>{}
+                                                                        : split(controller_text, ',');
+  if (runs < 1 || controllers.empty()) return "the header's command names no --runs N and --controller C";
+  const auto n = static_cast<std::uint64_t>(runs);
+  std::set<std::pair<std::uint64_t, std::string>> have;
+  for (const SweepRow& r : rows) {
+    if (std::find(controllers.begin(), controllers.end(), r.controller) == controllers.end() || r.run >= n)
+      return "run " + std::to_string(r.run) + " with " + r.controller + " is not of the sweep (--runs " +
+             std::to_string(n) + " --controller " + controller_text + ")";
+    have.insert({r.run, r.controller});
+  }
+  const std::uint64_t total = n * controllers.size();
+  if (have.size() == total) return "";
+  // The first three missing by run and controller; the scan ends after them, whatever n is.
+  std::string first;
+  int listed = 0;
+  for (std::uint64_t i = 0; i < n && listed < 3; ++i)
+    for (const std::string& c : controllers)
+      if (listed < 3 && have.count({i, c}) == 0)
+        first += std::string(listed++ > 0 ? ", " : "") + "run " + std::to_string(i) + " with " + c;
+  const std::uint64_t missing = total - have.size();
+  return "the rows are " + std::to_string(have.size()) + " of the sweep's " + std::to_string(total) + " (" +
+         std::to_string(n) + " runs x " + std::to_string(controllers.size()) + " controllers); missing " + first +
+         (missing > 3 ? " and " + std::to_string(missing - 3) + " more" : "");
 }
 
 std::string sweep_summary_csv(const std::vector<SweepRow>& rows) {

@@ -39,6 +39,12 @@ std::string parse_sweep_csv(const std::string& text, SweepMeta& meta, std::vecto
 
 std::string sweep_summary_csv(const std::vector<SweepRow>& rows);
 
+/// Whether rows hold the whole sweep: each run 0..N-1 with each controller, where N and the controllers are the
+/// `--runs N` and `--controller C1,C2` of the command in meta's first header line (as sweep_meta() writes it).
+/// "" when they do; else what is missing or not of the sweep, the first few rows of it by run and controller.
+/// A row twice is not checked here (merge names it before).
+std::string missing_rows(const SweepMeta& meta, const std::vector<SweepRow>& rows);
+
 /// Sorts by run index, then by the order in which the controllers first appear in `order` (stable).
 void sort_rows(std::vector<SweepRow>& rows, const std::vector<std::string>& order);
 

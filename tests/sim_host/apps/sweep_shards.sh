@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A sharded sweep run with GNU parallel (three shards, as a job array would) and merged with skid-sim merge gives
-# the same sweep.csv and summary.csv, byte for byte, as the same sweep in one process; run 4 alone gives row 4;
+# the same sweep.csv and summary.csv, byte for byte, as the same sweep in one process, and a shard left out is
+# refused; run 4 alone gives row 4;
 # --gains sweeps with the file's gains; a reference beyond the drives' envelope is warned of.
 #   sweep_shards.sh SKID_SIM SCENARIO
 set -euo pipefail
@@ -24,6 +25,13 @@ if "$sim" merge "$work/twice" "$work/shard0/sweep.csv" "$work/shard0/sweep.csv" 
   echo "sweep_shards: merge accepted a shard twice"; exit 1
 fi
 grep -q "in more than one shard CSV" "$work/err.txt"
+# a shard left out (shard 0: runs 0, 3 and 6) is refused, naming the first rows it leaves out, and nothing is written
+if "$sim" merge "$work/part" "$work/shard1/sweep.csv" "$work/shard2/sweep.csv" 2> "$work/err.txt"; then
+  echo "sweep_shards: merge accepted two of three shards"; exit 1
+fi
+grep -q "the rows are 12 of the sweep's 18 (9 runs x 2 controllers); missing run 0 with iol, run 0 with dfl, run 3 with iol and 3 more" "$work/err.txt" ||
+  { cat "$work/err.txt"; echo "sweep_shards: no missing rows named"; exit 1; }
+[[ ! -e "$work/part" ]] || { echo "sweep_shards: a refused merge wrote $work/part"; exit 1; }
 # --gains FILE sweeps the scenario with the file's gains: the same rows as a copy of the scenario with them written
 # in, and not the rows of the scenario's own gains; the header names the file
 printf 'controllers:\n  iol: {K0: [6, 6]}\n' > "$work/gains.yaml"

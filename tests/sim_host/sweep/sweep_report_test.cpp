@@ -1,5 +1,6 @@
 // The sweep report: percentiles against hand-computed values (type 7: rank (n - 1) p, linear between order
 // statistics), the CSV read back to the same rows and bytes, the summary of failed runs, the row order.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -88,4 +89,43 @@ TEST(SweepReport, rows_sort_by_run_then_controller_order) {
   CHECK_EQUAL(std::string("dfl"), rows[1].controller);
   CHECK_EQUAL(1u, rows[2].run);
   CHECK_EQUAL(std::string("iol"), rows[2].controller);
+}
+
+// The rows of a merge are the whole sweep of the header's command: each run 0..N-1 with each controller.
+TEST(SweepReport, missing_rows_names_what_a_left_out_shard_leaves_out) {
+  SweepMeta meta;
+  meta.lines = {"skid-sim sweep x.yaml --controller iol,dfl --vary terrain.mu=0.5:1 --runs 4 --seed 1 --mode firmware"};
+  std::vector<SweepRow> rows;
+  for (std::uint64_t i = 0; i < 4; ++i)
+    for (const char* c : {"iol", "dfl"}) {
+      SweepRow r;
+      r.run = i;
+      r.controller = c;
+      rows.push_back(r);
+    }
+  CHECK_EQUAL(std::string(""), missing_rows(meta, rows));
+  // shard 0/2 left out: runs 0 and 2
+  std::vector<SweepRow> odd;
+  for (const SweepRow& r : rows)
+    if (r.run % 2 == 1) odd.push_back(r);
+  CHECK_EQUAL(std::string("the rows are 4 of the sweep's 8 (4 runs x 2 controllers); missing run 0 with iol, run 0 "
+                          "with dfl, run 2 with iol and 1 more"),
+              missing_rows(meta, odd));
+  std::vector<SweepRow> one_less(rows.begin(), rows.end() - 1);
+  CHECK_EQUAL(std::string("the rows are 7 of the sweep's 8 (4 runs x 2 controllers); missing run 3 with dfl"),
+              missing_rows(meta, one_less));
+  // a row beyond --runs, or of a controller the command does not name
+  std::vector<SweepRow> more = rows;
+  more.push_back(rows[0]);
+  more.back().run = 4;
+  CHECK_EQUAL(std::string("run 4 with iol is not of the sweep (--runs 4 --controller iol,dfl)"), missing_rows(meta, more));
+  more.back().run = 0;
+  more.back().controller = "backstepping";
+  CHECK_EQUAL(std::string("run 0 with backstepping is not of the sweep (--runs 4 --controller iol,dfl)"),
+              missing_rows(meta, more));
+  // a header without the command's extent
+  SweepMeta bare;
+  bare.lines = {"skid-sim sweep x.yaml --seed 1"};
+  CHECK_EQUAL(std::string("the header's command names no --runs N and --controller C"), missing_rows(bare, rows));
+  CHECK_EQUAL(std::string("no header line with the sweep's command"), missing_rows(SweepMeta{}, rows));
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <random>
@@ -52,6 +53,10 @@ std::string check_vary_key(const std::string& key, const Scenario& sc) {
   const config::ParamRef ref = config::find_param(copy, key.c_str());
   if (!ref) return "--vary " + key + ": no such scenario key";
   if (ref.size() != 1) return "--vary " + key + ": names " + std::to_string(ref.size()) + " values; give one element, e.g. " + key + "[0]";
+  const bool whole = ref.param->type == config::ParamType::kInteger ||
+                     (ref.param->type == config::ParamType::kList && ref.param->integral);
+  if (whole)
+    return "--vary " + key + ": takes whole numbers; the sweep draws real values";
   if (ref.param->type != config::ParamType::kNumber && ref.param->type != config::ParamType::kList)
     return "--vary " + key + ": not a number";
   if (ref.param->when_key != nullptr) {  // an entry that applies only with some value of a sibling choice
@@ -66,6 +71,21 @@ std::string check_vary_key(const std::string& key, const Scenario& sc) {
   }
   return "";
 }
+
+namespace {
+
+/// Every draw lies in [lo, hi]; both ends within the key's allowed interval puts every draw there (the intervals of
+/// the parameter tables are convex), so a range beyond it is refused before any run rather than failing its runs.
+std::string check_within_allowed(const VaryRange& r, const Scenario& sc) {
+  Scenario copy = sc;
+  const config::Interval& allowed = config::find_param(copy, r.key.c_str()).param->range;
+  if (allowed.contains(r.lo) && allowed.contains(r.hi)) return "";
+  char range[80];
+  std::snprintf(range, sizeof range, "[%.6g, %.6g]", r.lo, r.hi);
+  return "--vary " + r.key + ": the range " + range + " reaches beyond what the key allows: " + allowed.text;
+}
+
+}  // namespace
 
 std::string parse_vary(const std::string& text, const Scenario& sc, VaryRange& out) {
   const std::size_t eq = text.find('=');
@@ -83,7 +103,7 @@ std::string parse_vary(const std::string& text, const Scenario& sc, VaryRange& o
     out.lo = nominal * (1 - pct / 100);
     out.hi = nominal * (1 + pct / 100);
     if (out.lo > out.hi) std::swap(out.lo, out.hi);
-    return "";
+    return check_within_allowed(out, sc);
   }
   if (starts_with(range, "+-")) {  // an absolute offset about the scenario's value
     double d = 0;
@@ -93,14 +113,14 @@ std::string parse_vary(const std::string& text, const Scenario& sc, VaryRange& o
     const double nominal = config::find_param(copy, out.key.c_str()).get();
     out.lo = nominal - d;
     out.hi = nominal + d;
-    return "";
+    return check_within_allowed(out, sc);
   }
   const std::size_t colon = range.find(':');
   if (colon == std::string::npos || !parse_number(range.substr(0, colon), out.lo) ||
       !parse_number(range.substr(colon + 1), out.hi))
     return "--vary " + out.key + ": expected LO:HI, +-D or +-P% after '=' (got '" + range + "')";
   if (!(out.lo <= out.hi)) return "--vary " + out.key + ": LO must be <= HI (got '" + range + "')";
-  return "";
+  return check_within_allowed(out, sc);
 }
 
 std::vector<double> draw_run(std::uint64_t seed, std::uint64_t index, const std::vector<VaryRange>& ranges) {

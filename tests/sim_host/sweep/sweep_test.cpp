@@ -1,5 +1,5 @@
 // The sweep's draws and runs: the values of run i depend on (seed, i) alone and lie in their ranges; the
-// controllers' keys are refused with the reason; the relative range; the replay command's bounds; the same rows on 1 and 2 threads, for a shard
+// controllers' keys and ranges beyond a key's allowed interval are refused with the reason; the relative range; the replay command's bounds; the same rows on 1 and 2 threads, for a shard
 // and for one run alone; a drawn plant mass reaches the plant.
 #include <cmath>
 #include <set>
@@ -64,6 +64,26 @@ TEST(Sweep, refuses_the_controllers_keys_naming_them_and_why) {
   // paper-poly's terrain is a bump: the step's keys do not apply
   CHECK(parse_vary("terrain.step_x_m=1:2", sc, r).find("not used with terrain.type: bump") != std::string::npos);
   CHECK_EQUAL(std::string(""), parse_vary("terrain.amplitude_per_m=0:0.2", sc, r));
+}
+
+// A range that reaches beyond the key's allowed interval is refused before any run, in each of the three forms,
+// naming the range and the interval; one that touches its ends is not. A whole-number key is refused.
+TEST(Sweep, refuses_a_range_beyond_what_the_key_allows) {
+  const Scenario sc = short_scenario();  // paper-poly: terrain.mu 0.9 (a bump), f_r 0.1, 116 kg
+  VaryRange r;
+  CHECK_EQUAL(std::string("--vary terrain.mu: the range [0.5, 20] reaches beyond what the key allows: [0, 10]"),
+              parse_vary("terrain.mu=0.5:20", sc, r));
+  CHECK_EQUAL(std::string(""), parse_vary("terrain.mu=0:10", sc, r));
+  CHECK_EQUAL(std::string("--vary terrain.mu: the range [-0.1, 1.9] reaches beyond what the key allows: [0, 10]"),
+              parse_vary("terrain.mu=+-1", sc, r));
+  CHECK_EQUAL(std::string(""), parse_vary("terrain.mu=+-0.9", sc, r));
+  CHECK_EQUAL(std::string("--vary plant.vehicle.mass_kg: the range [0.05, 5] reaches beyond what the key allows: "
+                          "[0.1, 1e5]"),
+              parse_vary("plant.vehicle.mass_kg=0.05:5", sc, r));
+  CHECK_EQUAL(std::string(""), parse_vary("plant.vehicle.mass_kg=+-99%", sc, r));
+  const Scenario grid = load_scenario(SKID_SOURCE_DIR "/scenarios/example-yard-loop.yaml");
+  CHECK_EQUAL(std::string("--vary terrain.nx: takes whole numbers; the sweep draws real values"),
+              parse_vary("terrain.nx=2:4", grid, r));
 }
 
 TEST(Sweep, the_offset_ranges_are_about_the_scenario_value) {

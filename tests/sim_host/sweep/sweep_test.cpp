@@ -1,6 +1,7 @@
 // The sweep's draws and runs: the values of run i depend on (seed, i) alone and lie in their ranges; the
-// controllers' keys and ranges beyond a key's allowed interval are refused with the reason; the relative range; the replay command's bounds; the same rows on 1 and 2 threads, for a shard
-// and for one run alone; a drawn plant mass reaches the plant.
+// controllers' keys and ranges beyond a key's allowed interval are refused with the reason; the relative range;
+// the replay command's bounds; the same rows on 1 and 2 threads, for a shard and for one run alone; a drawn plant
+// mass reaches the plant.
 #include <cmath>
 #include <set>
 #include <string>

@@ -4,11 +4,10 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
 
-# skid_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [PARTS ...])
-# PARTS: one CTest entry NAME.PART per part, running the tests whose name contains PART (CppUTest's -n), so
-# that a long executable's tests run side by side; together the parts must name every test of the executable.
-function(skid_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;PARTS" ${ARGN})
+# skid_test_executable(NAME SOURCES... [LIBS ...]): a CppUTest executable with the tests' main, registered by
+# the caller (skid_add_test below, or a vcan test that CTest runs only inside tools/with-vcan).
+function(skid_test_executable name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES} ${PROJECT_SOURCE_DIR}/tests/main.cpp)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${T_LIBS} PkgConfig::CPPUTEST skid_warnings)
@@ -17,6 +16,14 @@ function(skid_add_test name)
     # detector off under it (with a #warning); LeakSanitizer checks the whole process at exit instead.
     target_compile_definitions(${name} PRIVATE CPPUTEST_MEM_LEAK_DETECTION_DISABLED)
   endif()
+endfunction()
+
+# skid_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [PARTS ...])
+# PARTS: one CTest entry NAME.PART per part, running the tests whose name contains PART (CppUTest's -n), so
+# that a long executable's tests run side by side; together the parts must name every test of the executable.
+function(skid_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;PARTS" ${ARGN})
+  skid_test_executable(${name} SOURCES ${T_SOURCES} LIBS ${T_LIBS})
   set(_entries ${name})
   if(T_PARTS)
     set(_entries "")

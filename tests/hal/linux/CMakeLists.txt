@@ -8,9 +8,7 @@ skid_add_test(hal_linux_tests
 
 # SocketCanBus against a live vcan interface: built like the other test executables, but run by CTest
 # only inside tools/with-vcan.
-add_executable(socketcan_tests socketcan_bus_test.cpp ${PROJECT_SOURCE_DIR}/tests/main.cpp)
-target_include_directories(socketcan_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR})
-target_link_libraries(socketcan_tests PRIVATE skid_hal_linux PkgConfig::CPPUTEST skid_warnings)
+skid_test_executable(socketcan_tests SOURCES socketcan_bus_test.cpp LIBS skid_hal_linux)
 skid_add_vcan_test(socketcan_tests IFACE vcan_hal COMMAND $<TARGET_FILE:socketcan_tests> -v)
 
 # can-utils inside the vcan session: cansend's frame captured by candump.

@@ -76,9 +76,7 @@ namespace {
 
 /// Every draw lies in [lo, hi]; both ends within the key's allowed interval puts every draw there (the intervals of
 /// the parameter tables are convex), so a range beyond it is refused before any run rather than failing its runs.
-std::string check_within_allowed(const VaryRange& r, const Scenario& sc) {
-  Scenario copy = sc;
-  const config::Interval& allowed = config::find_param(copy, r.key.c_str()).param->range;
+std::string check_within_allowed(const VaryRange& r, const config::Interval& allowed) {
   if (allowed.contains(r.lo) && allowed.contains(r.hi)) return "";
   char range[80];
   std::snprintf(range, sizeof range, "[%.6g, %.6g]", r.lo, r.hi);
@@ -93,34 +91,34 @@ std::string parse_vary(const std::string& text, const Scenario& sc, VaryRange& o
   out.key = text.substr(0, eq);
   const std::string err = check_vary_key(out.key, sc);
   if (!err.empty()) return err;
+  Scenario copy = sc;  // find_param addresses a mutable struct; the key exists (check_vary_key)
+  const config::ParamRef ref = config::find_param(copy, out.key.c_str());
+  const double nominal = ref.get();
+  const config::Interval& allowed = ref.param->range;
   const std::string range = text.substr(eq + 1);
   if (starts_with(range, "+-") && range.size() > 3 && range.back() == '%') {
     double pct = 0;
     if (!parse_number(range.substr(2, range.size() - 3), pct) || !(pct >= 0 && pct < 100))
       return "--vary " + out.key + ": the relative range +-P% needs 0 <= P < 100 (got '" + range + "')";
-    Scenario copy = sc;
-    const double nominal = config::find_param(copy, out.key.c_str()).get();
     out.lo = nominal * (1 - pct / 100);
     out.hi = nominal * (1 + pct / 100);
     if (out.lo > out.hi) std::swap(out.lo, out.hi);
-    return check_within_allowed(out, sc);
+    return check_within_allowed(out, allowed);
   }
   if (starts_with(range, "+-")) {  // an absolute offset about the scenario's value
     double d = 0;
     if (!parse_number(range.substr(2), d) || !(d >= 0))
       return "--vary " + out.key + ": the offset range +-D needs a number D >= 0 (got '" + range + "')";
-    Scenario copy = sc;
-    const double nominal = config::find_param(copy, out.key.c_str()).get();
     out.lo = nominal - d;
     out.hi = nominal + d;
-    return check_within_allowed(out, sc);
+    return check_within_allowed(out, allowed);
   }
   const std::size_t colon = range.find(':');
   if (colon == std::string::npos || !parse_number(range.substr(0, colon), out.lo) ||
       !parse_number(range.substr(colon + 1), out.hi))
     return "--vary " + out.key + ": expected LO:HI, +-D or +-P% after '=' (got '" + range + "')";
   if (!(out.lo <= out.hi)) return "--vary " + out.key + ": LO must be <= HI (got '" + range + "')";
-  return check_within_allowed(out, sc);
+  return check_within_allowed(out, allowed);
 }
 
 std::vector<double> draw_run(std::uint64_t seed, std::uint64_t index, const std::vector<VaryRange>& ranges) {

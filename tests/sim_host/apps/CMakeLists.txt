@@ -3,7 +3,9 @@ include(${PROJECT_SOURCE_DIR}/cmake/vcan_test.cmake)
 # Host-in-the-loop (docs/hil.md). paper-poly is shortened to 3 s to keep CI fast (the governor engages from the
 # first cycle: the reference asks for more than the drives give).
 # In-process (skid-sim --mode firmware), skid-fw + skid-plant over vcan, and that pair again: all
-# control and plant CSVs byte-identical.
+# control and plant CSVs byte-identical. The variants below compare the in-process run with one vcan run (the
+# last argument), the lost frames with two: the repeat over the bus costs a user-mode Linux run per controller,
+# and it is this test and that one that sample run-to-run determinism.
 skid_add_vcan_test(hil_byte_identity IFACE vcan_hil_id TIMEOUT 600
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
           $<TARGET_FILE:skid-plant> ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml iol,dfl,backstepping 3
@@ -13,7 +15,7 @@ file(READ ${PROJECT_SOURCE_DIR}/scenarios/paper-poly.yaml _poly)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-dopri5/paper-poly.yaml "${_poly}plant: {integrator: dopri5}\n")
 skid_add_vcan_test(hil_byte_identity_dopri5 IFACE vcan_hil_dp TIMEOUT 600
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
-          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-dopri5/paper-poly.yaml iol,dfl 3
+          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-dopri5/paper-poly.yaml iol,dfl 3 1
   LABELS hil)
 # The same with injected faults (faults:, docs/faults.md): duplicated drive feedback drawn from the seed, a flood
 # of a foreign identifier, a localization freeze; the emulated robot injects them alike in both paths.
@@ -21,7 +23,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-faults/paper-poly.yaml
      "${_poly}faults: {seed: 5, duplicate: [[0, 3, 385, 0.3], [0, 3, 386, 0.3]], flood: [[0.5, 1.5, 2032, 8]], localization_freeze: [[1.0, 1.1]]}\n")
 skid_add_vcan_test(hil_byte_identity_faults IFACE vcan_hil_ft TIMEOUT 600
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
-          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-faults/paper-poly.yaml iol 3
+          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-faults/paper-poly.yaml iol 3 1
   LABELS hil)
 # The same with frames withheld or invalid (drop, delay, silence, localization NaN: the lock-step period-complete
 # frame ends those periods) and reordered: every draw and every period end the same in both paths.
@@ -29,7 +31,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-lost-frames/paper-poly.yaml
      "${_poly}faults: {seed: 3, drop: [[1.0, 1.0, 385, 1]], delay: [[1.5, 1.52, 386, 2]], reorder: [[0, 3, 400, 0.5]], silence: [[2.0, 2.0, 3]], localization_nan: [[2.5, 2.502]]}\n")
 skid_add_vcan_test(hil_byte_identity_lost_frames IFACE vcan_hil_lf TIMEOUT 600
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
-          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-lost-frames/paper-poly.yaml iol 3
+          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-lost-frames/paper-poly.yaml iol 3 2
   LABELS hil)
 # The same with the IOL adapting its friction estimates (controllers.iol.gamma_*, docs/iol-adaptation.md): the
 # controller state (fr_hat, mu_hat) is integrated alike in both paths, and skid-fw reads the gains from the robot
@@ -39,7 +41,7 @@ string(REPLACE "kinematics: paper}" "kinematics: paper, gamma_fr: 1.234567890123
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-adaptive/paper-poly.yaml "${_poly_adaptive}")
 skid_add_vcan_test(hil_byte_identity_adaptive_iol IFACE vcan_hil_ad TIMEOUT 600
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_byte_identity.sh $<TARGET_FILE:skid-sim> $<TARGET_FILE:skid-fw>
-          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-adaptive/paper-poly.yaml iol 3
+          $<TARGET_FILE:skid-plant> ${CMAKE_CURRENT_BINARY_DIR}/paper-poly-adaptive/paper-poly.yaml iol 3 1
   LABELS hil)
 # Real-time mode over vcan completes and prints its statistics (no timing thresholds).
 skid_add_vcan_test(hil_realtime_completes IFACE vcan_hil_rt TIMEOUT 300

@@ -20,7 +20,8 @@ endfunction()
 
 # skid_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [PARTS ...])
 # PARTS: one CTest entry NAME.PART per part, running the tests whose name contains PART (CppUTest's -n), so
-# that a long executable's tests run side by side; together the parts must name every test of the executable.
+# that a long executable's tests run side by side; together the parts name every test of the executable (a
+# preset may leave a part out, saying why).
 function(skid_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;PARTS" ${ARGN})
   skid_test_executable(${name} SOURCES ${T_SOURCES} LIBS ${T_LIBS})

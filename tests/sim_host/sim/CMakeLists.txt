@@ -12,9 +12,16 @@ target_compile_definitions(sim_tests PRIVATE SKID_TEST_NO_LEAK_DETECTION)
 # documented columns.
 # The two closed-loop sweeps below (thousands of simulated runs) are host tests: under the aarch64 preset's
 # qemu-user they would take most of CI's time (label no-qemu-user); their code runs there in the unit tests.
-# One CTest entry per scenario (the longest test under ASan otherwise).
+# One CTest entry per scenario (the longest test under ASan otherwise). Under the sanitizers the circles at w = 2
+# and 3 rad/s are left out: they have w = 1's keys with the same intervals, so their bounds are w = 1's and they
+# run the same code (only the drawn interior values and w differ), at about a minute each there; the host
+# preset runs all three.
+set(_bounds_parts BoundedOnBothSides paper_circle_w1 paper_circle_w2 paper_circle_w3 paper_poly paper_sine example_yard_loop)
+if(SKID_SANITIZE)
+  list(REMOVE_ITEM _bounds_parts paper_circle_w2 paper_circle_w3)
+endif()
 skid_add_test(parameter_bounds_tests SOURCES parameter_bounds_test.cpp LIBS skid_sim skid_config_file LABELS sim no-qemu-user
-  PARTS BoundedOnBothSides paper_circle_w1 paper_circle_w2 paper_circle_w3 paper_poly paper_sine example_yard_loop)
+  PARTS ${_bounds_parts})
 target_compile_definitions(parameter_bounds_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKID_TEST_NO_LEAK_DETECTION)
 
 skid_add_test(envelope_acceptance_tests SOURCES envelope_acceptance_test.cpp LIBS skid_apps_common LABELS sim_host acceptance no-qemu-user)

@@ -1,3 +1,3 @@
-skid_add_test(check_tests SOURCES reference_check_test.cpp gain_check_test.cpp LIBS skid_check skid_scenario skid_sim
+skid_add_test(check_tests NO_LEAK_DETECTION SOURCES reference_check_test.cpp gain_check_test.cpp LIBS skid_check skid_scenario skid_sim
               LABELS sim_host check)
-target_compile_definitions(check_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKID_TEST_NO_LEAK_DETECTION)
+target_compile_definitions(check_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

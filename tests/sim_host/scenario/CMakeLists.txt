@@ -1,2 +1,2 @@
-skid_add_test(scenario_tests SOURCES scenario_parser_test.cpp hostile_input_test.cpp LIBS skid_scenario skid_config_file)
-target_compile_definitions(scenario_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKID_TEST_NO_LEAK_DETECTION)
+skid_add_test(scenario_tests NO_LEAK_DETECTION SOURCES scenario_parser_test.cpp hostile_input_test.cpp LIBS skid_scenario skid_config_file)
+target_compile_definitions(scenario_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,9 +6,9 @@ if(NOT SKID_HOST_ONLY_TESTS OR SKID_SANITIZE)
   return()
 endif()
 option(SKID_SOAK_LONG "register the simulated hour of the endurance soak as a CTest (label soak-long)" OFF)
-skid_test_executable(soak_tests SOURCES soak_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+skid_test_executable(soak_tests NO_LEAK_DETECTION SOURCES soak_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
                      LIBS skid_emu skid_sim skid_hal_lockstep)
-target_compile_definitions(soak_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKID_TEST_NO_LEAK_DETECTION)
+target_compile_definitions(soak_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME soak_five_minutes COMMAND soak_tests -v -sg Soak -sn FiveSimulatedMinutes)
 set_tests_properties(soak_five_minutes PROPERTIES LABELS "sim_host;soak;no-qemu-user" TIMEOUT 600)
 if(SKID_SOAK_LONG)

@@ -1,6 +1,6 @@
 # The Linux board's robot file loader (yaml-cpp).
-skid_add_test(robot_file_tests SOURCES robot_file_test.cpp LIBS skid_config_file LABELS firmware board)
-target_compile_definitions(robot_file_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKID_TEST_NO_LEAK_DETECTION)
+skid_add_test(robot_file_tests NO_LEAK_DETECTION SOURCES robot_file_test.cpp LIBS skid_config_file LABELS firmware board)
+target_compile_definitions(robot_file_tests PRIVATE SKID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # skid-fw links nothing of the simulator (sim_host): no skid::sim:: or skid::emu:: symbol. The check is run on
 # skid-plant too, where the simulator is built, which must fail it: the check can fail.

@@ -27,6 +27,11 @@ grep -qxF "$want_dfl" <<< "$out" || { echo "compare_sweeps: dfl line"; echo "$ou
   { echo "compare_sweeps: --count-worse 1.01"; exit 1; }
 [[ $("$cmp_tool" "$work/base.csv" "$work/other.csv" --count-worse 1) == $'dfl 1\niol 2' ]] ||
   { echo "compare_sweeps: --count-worse 1"; exit 1; }
+# --list-worse: the same runs, the failure first, then the ratios largest first (1.1 = 2.2 / 2, 1.003 = 3.009 / 3).
+[[ $("$cmp_tool" "$work/base.csv" "$work/other.csv" --list-worse 1) == $'dfl 0 failed\niol 1 1.1000\niol 2 1.0030' ]] ||
+  { echo "compare_sweeps: --list-worse 1"; exit 1; }
+[[ $("$cmp_tool" "$work/base.csv" "$work/other.csv" --list-worse 1.05) == $'dfl 0 failed\niol 1 1.1000' ]] ||
+  { echo "compare_sweeps: --list-worse 1.05"; exit 1; }
 
 # A real sweep (2 s of the scenario) against itself: the percentiles are the sweep report's.
 sed 's/^duration_s: .*/duration_s: 2/; s/rms_window_s: \[.*\]/rms_window_s: [0, 2]/' "$scenario" > "$work/short.yaml"

@@ -65,7 +65,7 @@ constexpr const char* kUsage =
     "  skid-sim tune SCENARIO_FILE... --controller iol|dfl|backstepping [--mode paper|firmware] [--evals N]\n"
     "                [--seed S] [--box KEY=LO:HI]... [--only-boxes] [--joint mean|max|ratio|ratio-mean]\n"
     "                [--threads T] [--global-share F] [--no-gain-checks] [--w-saturation W] [--w-effort W]\n"
-    "                [--w-margin W] [--start FILE] [--out FILE] [--quiet]\n"
+    "                [--w-margin W] [--start FILE] [--allocation yaw|thrust|weighted] [--out FILE] [--quiet]\n"
     "  skid-sim paper [--scenarios DIR] [--out DIR] [--no-plots] [--no-rate-sweep]\n"
     "  skid-sim robot-config SCENARIO_FILE [--out FILE]\n"
     "  skid-sim config-doc --check|--write MARKDOWN...\n"

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -34,7 +35,7 @@ int tune_command(int argc, char** argv) {
   TuneSpec spec;
   std::vector<std::string> files, boxes;
   bool only_boxes = false;
-  std::string controller, mode = "paper", out, joint = "mean", start_file;
+  std::string controller, mode = "paper", out, joint = "mean", start_file, allocation;
   spec.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
   std::string command = "skid-sim tune";
   try {
@@ -64,6 +65,7 @@ int tune_command(int argc, char** argv) {
         spec.weights.margin_m = cli::number_option(a, value("--w-margin"), config::Interval{"[0, 1e3]", 0, 1e3, true, true});
       else if (a == "--out") out = cli::nonempty_option(a, value("--out"));
       else if (a == "--start") start_file = cli::nonempty_option(a, value("--start"));
+      else if (a == "--allocation") allocation = value("--allocation");
       else if (a == "--quiet") spec.progress = false;
       else if (a == "--only-boxes") only_boxes = true;
       else if (!a.empty() && a[0] == '-') return usage("unknown option " + a);
@@ -97,6 +99,16 @@ int tune_command(int argc, char** argv) {
       return 2;
     }
   }
+  if (!allocation.empty()) {
+    bool known = false;
+    for (std::size_t i = 0; i < std::size(control::kAllocationPriorityNames); ++i)
+      if (allocation == control::kAllocationPriorityNames[i]) {
+        spec.allocation = static_cast<control::AllocationPriority>(i);
+        known = true;
+      }
+    if (!known) return usage("--allocation must be one of yaw, thrust, weighted (got '" + allocation + "')");
+    if (spec.mode != Mode::kFirmware) return usage("--allocation needs --mode firmware (paper mode has no allocation)");
+  }
   if (only_boxes && boxes.empty()) return usage("--only-boxes needs at least one --box");
   // The default boxes span the hand-set gains and the --start file's (over the first scenario).
   Scenario start = spec.scenarios.front();
@@ -121,6 +133,9 @@ int tune_command(int argc, char** argv) {
       }
     if (!replaced) spec.keys.push_back(k);
   }
+  for (const TuneKey& k : spec.keys)
+    if (k.key.rfind("allocation.", 0) == 0 && spec.allocation != control::AllocationPriority::kWeighted)
+      return usage("--box " + k.key + " needs --allocation weighted (the weight acts in the weighted fit only)");
   if (!start_file.empty()) spec.start = key_values(start, spec.keys);
   if (out.empty()) out = "out/tune/" + std::string(control::to_string(spec.controller)) + ".gains.yaml";
 
@@ -137,6 +152,12 @@ int tune_command(int argc, char** argv) {
             fmt(r.hand_cost) + ", tuned " + fmt(r.best_cost) + " (" + std::to_string(r.evaluations) +
             " evaluations, " + std::to_string(r.global_evaluations) + " in the global stage)\n";
   if (!start_file.empty()) report += "start: " + start_file + ", cost " + fmt(r.start_cost) + "\n";
+  if (spec.allocation) {
+    const std::string p = control::kAllocationPriorityNames[static_cast<int>(*spec.allocation)];
+    report += "allocation.priority: " + p + " at every point searched (the hand-set gains as the scenarios give " +
+              "them); " + (r.tuned_allocation ? "this file carries it with the gains" : "none beat them, so this file does not") +
+              "\n";
+  }
   for (std::size_t i = 0; i < r.best_terms.size(); ++i) {
     const ScenarioCost& h = r.hand_terms[i];
     const ScenarioCost& b = r.best_terms[i];
@@ -157,7 +178,8 @@ int tune_command(int argc, char** argv) {
               (spec.start.empty() ? "" : "; start " + fmt(spec.start[i])) + "\n";
   std::fputs(report.c_str(), stdout);
 
-  const std::string text = gains_fragment(r.tuned, spec.controller, report);
+  const std::string text =
+      gains_fragment(r.tuned, spec.controller, report, r.tuned_allocation ? &*r.tuned_allocation : nullptr);
   const std::filesystem::path p(out);
   std::error_code ec;
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);

@@ -7,15 +7,17 @@
 namespace skid::sim {
 namespace {
 
-/// The fragment's root: one section, controllers.
+/// The fragment's root: the sections controllers and allocation.
 struct GainsFile {
   control::ControllersConfig<double> controllers{};
+  control::AllocationConfig<double> allocation{};
   static constexpr const config::ParamTable& params();
   config::ConfigError check() const { return config::check_params(*this); }  // paths from the root: controllers.*
 };
 
 inline constexpr config::Param kGainsFileParams[] = {
     config::section<&GainsFile::controllers>("controllers", "the controllers' keys that replace the scenario's"),
+    config::section<&GainsFile::allocation>("allocation", "the allocation's keys that replace the scenario's"),
 };
 inline constexpr config::ParamTable kGainsFileTable{kGainsFileParams};
 constexpr const config::ParamTable& GainsFile::params() { return kGainsFileTable; }
@@ -23,9 +25,11 @@ constexpr const config::ParamTable& GainsFile::params() { return kGainsFileTable
 void apply(Scenario& sc, const YAML::Node& root, const std::string& source) {
   GainsFile g;
   g.controllers = sc.robot.controllers;
+  g.allocation = sc.robot.allocation;
   const config_file::KeyLocations where = config_file::read_params(GainsFile::params(), &g, {{root, source, ~0u}});
   config_file::raise_if_failed(g.check(), GainsFile::params(), &g, where, source);
   sc.robot.controllers = g.controllers;
+  sc.robot.allocation = g.allocation;
 }
 
 }  // namespace
@@ -37,7 +41,7 @@ void apply_gains_text(Scenario& sc, const std::string& yaml_text, const std::str
 void apply_gains_file(Scenario& sc, const std::string& path) { apply(sc, config_file::load_yaml(path), path); }
 
 std::string gains_fragment(const control::ControllersConfig<double>& c, control::ControllerKind kind,
-                           const std::string& comment) {
+                           const std::string& comment, const control::AllocationConfig<double>* allocation) {
   std::string out;
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) out += "# " + line + "\n";
@@ -54,6 +58,11 @@ std::string gains_fragment(const control::ControllersConfig<double>& c, control:
   }
   std::istringstream b(body);
   for (std::string line; std::getline(b, line);) out += "    " + line + "\n";
+  if (allocation != nullptr) {
+    out += "allocation:\n";
+    std::istringstream a(config_file::write_yaml(allocation->params(), allocation));
+    for (std::string line; std::getline(a, line);) out += "  " + line + "\n";
+  }
   return out;
 }
 

@@ -54,6 +54,9 @@ double to_unit(const TuneKey& k, double v) {
   return std::clamp(u, 0.0, 1.0);
 }
 
+/// The allocation's one number that shapes u with the gains (priority: weighted).
+const std::string kAllocationWeightKey = "allocation.thrust_weight_m2";
+
 const char* kIolKeys[] = {"Kp[0][0]", "Kp[1][1]", "Kp[2][2]", "K0[0][0]", "K0[1][1]", "k12", "alpha1", "k_lateral"};
 const char* kDflKeys[] = {"Kp[0][0]", "Kp[1][1]", "Kv[0][0]", "Kv[1][1]", "Ka[0][0]", "Ka[1][1]"};
 const char* kBacksteppingKeys[] = {"k1", "k2", "k3", "k4", "k6"};
@@ -136,8 +139,9 @@ std::string parse_box(const std::string& text, const Scenario& sc, control::Cont
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0) return "--box " + text + ": expected KEY=LO:HI";
   out.key = text.substr(0, eq);
-  if (!starts_with(out.key, prefix(kind)))
-    return "--box " + out.key + ": only the tuned controller's keys " + prefix(kind) + "* can be searched";
+  if (!starts_with(out.key, prefix(kind)) && out.key != kAllocationWeightKey)
+    return "--box " + out.key + ": only the tuned controller's keys " + prefix(kind) + "* and " + kAllocationWeightKey +
+           " can be searched";
   double tlo = 0, thi = 0;  // the table's bounds; the check below is against the interval as written
   if (!table_bounds(sc, out.key, tlo, thi)) return "--box " + out.key + ": no such single number (give one element, e.g. Kp[0][0])";
   {
@@ -259,14 +263,19 @@ class Objective {
     return J;
   }
 
-  /// Each scenario's cost with the keys set to v; with apply = false, with its own gains.
-  std::vector<ScenarioCost> evaluate(const std::vector<double>& v, bool apply = true) const {
+  /// What evaluate() sets in each scenario: nothing (its own gains), the keys (the hand-set reference), or the
+  /// keys and the spec's allocation priority (a point of the search).
+  enum class Apply { kNothing, kKeys, kPoint };
+
+  /// Each scenario's cost with the keys set to v (see Apply).
+  std::vector<ScenarioCost> evaluate(const std::vector<double>& v, Apply apply = Apply::kPoint) const {
     const std::size_t n = spec_.scenarios.size();
     std::vector<ScenarioCost> terms(n);
     std::vector<std::string> errors(n);
     auto job = [&](std::size_t i) {
       Scenario sc = spec_.scenarios[i];
-      const std::string refused = apply ? apply_values(sc, spec_.keys, v) : std::string();
+      if (apply == Apply::kPoint && spec_.allocation) sc.robot.allocation.priority = *spec_.allocation;
+      const std::string refused = apply != Apply::kNothing ? apply_values(sc, spec_.keys, v) : std::string();
       if (!refused.empty()) {
         terms[i].scenario = sc.robot.name;
         terms[i].failure = "gains refused: " + refused;
@@ -355,9 +364,10 @@ TuneResult tune(const TuneSpec& spec) {
   const std::vector<double> u = cube.unit(res.hand);
   Objective obj(spec, res.own_terms, cube);
   // Each scenario with its own gains (the ratio's references), then the hand-set gains (the first scenario's,
-  // clipped into the boxes): the reference cost, and a member of the population.
-  if (is_ratio(spec.joint)) res.own_terms = obj.evaluate({}, false);
-  res.hand_terms = obj.evaluate(res.hand);
+  // clipped into the boxes): the reference cost, and (with the spec's allocation priority, if any) a member of the
+  // population.
+  if (is_ratio(spec.joint)) res.own_terms = obj.evaluate({}, Objective::Apply::kNothing);
+  res.hand_terms = obj.evaluate(res.hand, Objective::Apply::kKeys);
   res.hand_cost = joint_cost(res.hand_terms, spec.joint, res.own_terms);
   obj(u);
   std::vector<double> ug = u;  // the global stage's first point: the start, or the hand-set gains
@@ -385,6 +395,10 @@ TuneResult tune(const TuneSpec& spec) {
   const std::string refused = apply_values(sc, spec.keys, res.best);
   if (!refused.empty()) throw std::logic_error("tune: the best gains are refused: " + refused);
   res.tuned = sc.robot.controllers;
+  if (spec.allocation && obj.best_cost() < res.hand_cost) {
+    res.tuned_allocation = sc.robot.allocation;
+    res.tuned_allocation->priority = *spec.allocation;
+  }
   return res;
 }
 

@@ -17,16 +17,21 @@
 // the cost is their mean (robust tuning on average), their largest (the worst case), or the largest ratio of a
 // scenario's cost to its cost with its own gains as the file gives them (no scenario made worse: a ratio <= 1
 // everywhere is what "not worse than the hand-set gains" means scenario by scenario).
+// With an allocation priority (TuneSpec::allocation) every point the search evaluates runs with that priority of
+// the torque allocation (control/wheel_allocation.hpp: which of F1 and F2 is kept while the drives cannot give
+// both), and the hand-set reference runs as the scenarios give it: the result is gains and priority together.
 // Every evaluation is deterministic; the global stage's random draws are NLopt's, seeded with the seed: the same
 // command gives the same gains.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "control/controllers_config.hpp"
 #include "control/tracking_controller.hpp"
+#include "control/wheel_allocation.hpp"
 #include "scenario/scenario.hpp"
 
 namespace skid::sim {
@@ -74,6 +79,10 @@ struct TuneSpec {
   /// Where the search starts: the keys' values (clipped into the boxes), e.g. another design's gains; empty: the
   /// hand-set gains. Both are evaluated first; the result is still never worse than the hand-set gains.
   std::vector<double> start;
+  /// The allocation's priority at every point searched (the hand-set gains included), where the drives' bounds
+  /// shape the result (a start's offset removed at the drives' peak); empty: the scenarios'. The hand-set
+  /// reference keeps the scenarios' own.
+  std::optional<control::AllocationPriority> allocation;
 };
 
 struct TuneResult {
@@ -85,6 +94,9 @@ struct TuneResult {
   int evaluations = 0;
   int global_evaluations = 0;
   control::ControllersConfig<double> tuned;  ///< the first scenario's controllers with the tuned values
+  /// The first scenario's allocation with TuneSpec::allocation's priority, when that is part of the result (a
+  /// point searched beat the hand-set reference); empty when the result is the hand-set gains as given.
+  std::optional<control::AllocationConfig<double>> tuned_allocation;
 };
 
 /// The map between the search's unit cube [0, 1]^n and the keys' boxes: per key lo + u (hi - lo), or lo (hi / lo)^u
@@ -114,8 +126,8 @@ class UnitCube {
 /// a = max(1, |v|, |s|).
 std::vector<TuneKey> default_keys(const Scenario& sc, control::ControllerKind kind, const Scenario* start = nullptr);
 
-/// Parses KEY=LO:HI (KEY a number of controllers.<kind>.*, LO <= HI within the table's interval) into out;
-/// "" or why not, naming the key.
+/// Parses KEY=LO:HI (KEY a number of controllers.<kind>.*, or allocation.thrust_weight_m2, LO <= HI within the
+/// table's interval) into out; "" or why not, naming the key.
 std::string parse_box(const std::string& text, const Scenario& sc, control::ControllerKind kind, TuneKey& out);
 
 /// The keys' values in sc.

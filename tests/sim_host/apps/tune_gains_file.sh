@@ -64,4 +64,20 @@ fi
 grep -q 'bad_start.yaml: controllers.dfl.Kp\[0\]: must be < Ka \* Kv entry by entry.*got 300 (line 2)' "$work/bad_err.txt" ||
   { echo "tune_gains_file: unclear --start error: $(cat "$work/bad_err.txt")"; exit 1; }
 [ ! -e "$work/bad.yaml" ] || { echo "tune_gains_file: a refused start wrote a file"; exit 1; }
+# --allocation: an unknown priority, paper mode, or the allocation's weight boxed without the weighted fit stop the
+# command before any run, naming the option and what it allows, and write no file.
+refused() {  # EXPECTED_MESSAGE ARGS...
+  local msg=$1; shift
+  if "$sim" tune "$work/short.yaml" --evals 2 --quiet --out "$work/refused.yaml" "$@" 2> "$work/refused.txt"; then
+    echo "tune_gains_file: accepted $*"; exit 1
+  fi
+  grep -qF -- "$msg" "$work/refused.txt" || { echo "tune_gains_file: unclear error for $*: $(cat "$work/refused.txt")"; exit 1; }
+  [ ! -e "$work/refused.yaml" ] || { echo "tune_gains_file: a refused command wrote a file"; exit 1; }
+}
+refused "--allocation must be one of yaw, thrust, weighted (got 'steer')" --controller dfl --mode firmware --allocation steer
+refused "--allocation needs --mode firmware" --controller dfl --mode paper --allocation thrust
+refused "--box allocation.thrust_weight_m2 needs --allocation weighted" --controller dfl --mode firmware \
+  --allocation thrust --box allocation.thrust_weight_m2=0.01:10
+refused "--box allocation.thrust_weight_m2: LO and HI must lie in [1e-6, 1e6]" --controller dfl --mode firmware \
+  --allocation weighted --box allocation.thrust_weight_m2=0:10
 echo "tune_gains_file: PASS"

@@ -2,7 +2,8 @@
 // gains file it writes, read back over the scenario, gives the reported cost exactly; the same seed gives the same
 // gains; the boxes follow the parameter tables; the unit cube maps its ends and the hand-set point to the boxes'
 // ends and the hand-set values exactly; a start point is evaluated as given and the result is the better of it and
-// the hand-set gains; a gains file changes only the keys it gives; the repository's tuned
+// the hand-set gains; an allocation priority searched with the gains is kept only where it beats the hand-set gains
+// as written, and the file then carries it; a gains file changes only the keys it gives; the repository's tuned
 // gains files (scenarios/tuned) still give the RMS their headers report.
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -122,7 +124,8 @@ TEST(Tune, BoxesComeFromTheTables) {
   DOUBLES_EQUAL(30, k.hi, 0);
   STRCMP_EQUAL("--box controllers.iol.K0[1][1]: LO and HI must lie in (0, 1e4] (got '0:30')",
                sim::parse_box("controllers.iol.K0[1][1]=0:30", sc, control::ControllerKind::kIol, k).c_str());
-  STRCMP_EQUAL("--box controllers.dfl.Kp[0][0]: only the tuned controller's keys controllers.iol.* can be searched",
+  STRCMP_EQUAL("--box controllers.dfl.Kp[0][0]: only the tuned controller's keys controllers.iol.* and "
+               "allocation.thrust_weight_m2 can be searched",
                sim::parse_box("controllers.dfl.Kp[0][0]=1:2", sc, control::ControllerKind::kIol, k).c_str());
   STRCMP_EQUAL("--box controllers.iol.alpha1: LO must be <= HI (got '3:1')",
                sim::parse_box("controllers.iol.alpha1=3:1", sc, control::ControllerKind::kIol, k).c_str());
@@ -201,6 +204,54 @@ TEST(Tune, AStartIsEvaluatedAsGivenAndNeverMakesTheResultWorseThanTheHandSetGain
   CHECK_THROWS(std::invalid_argument, sim::tune(bad));
 }
 
+TEST(Tune, AnAllocationPriorityIsPartOfTheResultOnlyWhereItBeatsTheHandSetGains) {
+  // One key in a box of one point: every point searched is the hand-set gains, with the thrust priority. The
+  // reference is the scenario as written (yaw priority).
+  auto tuned_with_thrust = [](const sim::Scenario& sc) {
+    sim::TuneSpec spec = spec_for(sc, control::ControllerKind::kBackstepping, 2);
+    const double k1 = sc.robot.controllers.backstepping.k1;
+    spec.keys = {{"controllers.backstepping.k1", k1, k1, true}};
+    spec.allocation = control::AllocationPriority::kThrust;
+    const sim::TuneResult r = sim::tune(spec);
+    const sim::ScenarioCost as_written =
+        sim::scenario_cost(sc, control::ControllerKind::kBackstepping, spec.mode, spec.weights, true);
+    DOUBLES_EQUAL(as_written.cost, r.hand_cost, 0);
+    sim::Scenario thrust = sc;
+    thrust.robot.allocation.priority = control::AllocationPriority::kThrust;
+    const sim::ScenarioCost with_thrust =
+        sim::scenario_cost(thrust, control::ControllerKind::kBackstepping, spec.mode, spec.weights, true);
+    return std::make_tuple(spec, r, as_written, with_thrust);
+  };
+  // Gains that ask for more than the drives give at the start (atrv2-poly's offset): the allocation limits u, and
+  // keeping F1 removes the offset sooner than keeping the yaw moment.
+  sim::Scenario stiff = short_poly();
+  sim::apply_gains_text(stiff, "controllers:\n  backstepping: {k1: 80, k2: 33, k3: 6.4, k4: 25, k6: 250, k7: 400}\n",
+                        "stiff.yaml");
+  const auto [spec, r, yaw, thrust] = tuned_with_thrust(stiff);
+  CHECK_TRUE(yaw.saturated_share > 0);
+  CHECK_TRUE(thrust.rms_position_m < 0.9 * yaw.rms_position_m);
+  DOUBLES_EQUAL(thrust.cost, r.best_cost, 0);
+  CHECK_TRUE(r.tuned_allocation.has_value());
+  CHECK_TRUE(r.tuned_allocation->priority == control::AllocationPriority::kThrust);
+  DOUBLES_EQUAL(stiff.robot.allocation.thrust_weight_m2, r.tuned_allocation->thrust_weight_m2, 0);
+  // The file carries the priority: read back over the scenario as written, it gives the tuned cost to the bit.
+  const std::string text = sim::gains_fragment(r.tuned, control::ControllerKind::kBackstepping, "tuned",
+                                               &*r.tuned_allocation);
+  CHECK_TRUE(text.find("allocation:\n  priority: thrust\n") != std::string::npos);
+  sim::Scenario again = stiff;
+  sim::apply_gains_text(again, text, "tuned.yaml");
+  CHECK_TRUE(again.robot.allocation.priority == control::AllocationPriority::kThrust);
+  DOUBLES_EQUAL(r.best_cost, sim::scenario_cost(again, control::ControllerKind::kBackstepping, spec.mode,
+                                                spec.weights, true).cost, 0);
+  // The hand-set gains never meet the drives' bounds: the allocation inverts (9) exactly whatever its priority, the
+  // costs are equal, and the result is the hand-set gains without a priority.
+  const auto [spec2, r2, yaw2, thrust2] = tuned_with_thrust(short_poly());
+  DOUBLES_EQUAL(0, yaw2.saturated_share, 0);
+  DOUBLES_EQUAL(yaw2.cost, thrust2.cost, 0);
+  DOUBLES_EQUAL(r2.hand_cost, r2.best_cost, 0);
+  CHECK_FALSE(r2.tuned_allocation.has_value());
+}
+
 TEST(Tune, GainsFileChangesOnlyTheKeysItGives) {
   sim::Scenario sc = short_poly();
   const control::ControllersConfig<double> before = sc.robot.controllers;
@@ -218,6 +269,21 @@ TEST(Tune, GainsFileChangesOnlyTheKeysItGives) {
   }
   DOUBLES_EQUAL(20, sc.robot.controllers.iol.K0(0, 0), 0);
   CHECK_THROWS(sim::ScenarioError, sim::apply_gains_text(sc, "controllers:\n  iol: {Kq: 1}\n", "bad.yaml"));
+  // The allocation's keys, as the file writes them; a bad one changes neither section.
+  sim::apply_gains_text(sc, "allocation: {priority: weighted, thrust_weight_m2: 2}\n", "a.yaml");
+  CHECK_TRUE(sc.robot.allocation.priority == control::AllocationPriority::kWeighted);
+  DOUBLES_EQUAL(2, sc.robot.allocation.thrust_weight_m2, 0);
+  DOUBLES_EQUAL(before.dfl.Kp(0, 0), sc.robot.controllers.dfl.Kp(0, 0), 0);
+  try {
+    sim::apply_gains_text(sc, "controllers:\n  iol: {K0: [7, 7]}\nallocation: {priority: steer}\n", "bad.yaml");
+    FAIL("accepted priority: steer");
+  } catch (const sim::ScenarioError& e) {
+    const std::string what = e.what();
+    CHECK_TEXT(what.find("allocation.priority") != std::string::npos, what.c_str());
+    CHECK_TEXT(what.find("yaw, thrust, weighted") != std::string::npos, what.c_str());
+  }
+  CHECK_TRUE(sc.robot.allocation.priority == control::AllocationPriority::kWeighted);
+  DOUBLES_EQUAL(20, sc.robot.controllers.iol.K0(0, 0), 0);
   CHECK_THROWS(sim::ScenarioError, sim::apply_gains_text(sc, "trajectory: {type: sine}\n", "bad.yaml"));
 }
 

@@ -1,16 +1,20 @@
-# command: skid-sim tune scenarios/atrv2-poly.yaml --controller dfl --mode firmware --evals 100 --seed 1 --quiet --start scenarios/gains/dfl-paper-tables.yaml --out scenarios/tuned/atrv2-poly.dfl.yaml
-# cost: mean over the scenarios; hand-set 0.0204731, tuned 0.016866 (100 evaluations, 60 in the global stage)
-# start: scenarios/gains/dfl-paper-tables.yaml, cost 0.017158
-# atrv2-poly: RMS |p~_xy| hand-set 0.0139036 m, tuned 0.0102894 m (0.740052 x); cost 0.0204731 -> 0.016866
-# controllers.dfl.Kp[0][0]: 27 -> 292.431 in [2.7, 3000] (log); start 300
-# controllers.dfl.Kp[1][1]: 27 -> 189.12 in [2.7, 1950] (log); start 195
-# controllers.dfl.Kv[0][0]: 27 -> 100.118 in [2.7, 1000] (log); start 100
-# controllers.dfl.Kv[1][1]: 27 -> 58.7396 in [2.7, 650] (log); start 65
-# controllers.dfl.Ka[0][0]: 9 -> 18.2949 in [0.9, 200] (log); start 20
-# controllers.dfl.Ka[1][1]: 9 -> 11.2818 in [0.9, 130] (log); start 13
+# command: skid-sim tune scenarios/atrv2-poly.yaml --controller dfl --mode firmware --evals 1000 --seed 1 --w-effort 0 --box controllers.dfl.Kp[0][0]=0.27:2700 --box controllers.dfl.Kp[1][1]=0.27:2700 --box controllers.dfl.Kv[0][0]=0.27:2700 --box controllers.dfl.Kv[1][1]=0.27:2700 --box controllers.dfl.Ka[0][0]=0.09:900 --box controllers.dfl.Ka[1][1]=0.09:900 --allocation thrust --quiet --out scenarios/tuned/atrv2-poly.dfl.yaml
+# cost: mean over the scenarios; hand-set 0.0139036, tuned 0.00864178 (929 evaluations, 604 in the global stage)
+# allocation.priority: thrust at every point searched (the hand-set gains as the scenarios give them); this file carries it with the gains
+# atrv2-poly: RMS |p~_xy| hand-set 0.0139036 m, tuned 0.00824428 m (0.592959 x); cost 0.0139036 -> 0.00864178
+# controllers.dfl.Kp[0][0]: 27 -> 2700 in [0.27, 2700] (log)
+# controllers.dfl.Kp[1][1]: 27 -> 2649.12 in [0.27, 2700] (log)
+# controllers.dfl.Kv[0][0]: 27 -> 384.519 in [0.27, 2700] (log)
+# controllers.dfl.Kv[1][1]: 27 -> 771.513 in [0.27, 2700] (log)
+# controllers.dfl.Ka[0][0]: 9 -> 17.7516 in [0.09, 900] (log)
+# controllers.dfl.Ka[1][1]: 9 -> 198.787 in [0.09, 900] (log)
 controllers:
   dfl:
-    Kp: [292.4312415425514, 189.1197591720611]
-    Kv: [100.11839248559642, 58.73958258573778]
-    Ka: [18.294940179507613, 11.281772000344052]
+    Kp: [2700, 2649.1177041577857]
+    Kv: [384.5191498947236, 771.5134914488891]
+    Ka: [17.751642989186966, 198.78672054064032]
     vx_min_mps: 0.05
+allocation:
+  priority: thrust
+  thrust_weight_m2: 0.1
+  max_yaw_rate_radps: 3.5

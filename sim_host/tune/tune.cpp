@@ -356,6 +356,9 @@ void run_stage(nlopt::algorithm algo, std::vector<double>& u, int maxeval, Objec
 TuneResult tune(const TuneSpec& spec) {
   if (spec.scenarios.empty()) throw std::invalid_argument("tune needs at least one scenario");
   if (spec.keys.empty()) throw std::invalid_argument("tune needs at least one key");
+  for (const TuneKey& k : spec.keys)  // the file would not carry a weight searched without the weighted fit
+    if (k.key == kAllocationWeightKey && spec.allocation != control::AllocationPriority::kWeighted)
+      throw std::invalid_argument("tune: " + kAllocationWeightKey + " needs the weighted allocation");
   const std::size_t n = spec.keys.size();
   TuneResult res;
   if (!spec.start.empty() && spec.start.size() != n) throw std::invalid_argument("tune: one start value per key");

@@ -145,7 +145,8 @@ ScenarioCost scenario_cost(const Scenario& sc, control::ControllerKind kind, Mod
 double joint_cost(const std::vector<ScenarioCost>& terms, JointCost joint,
                   const std::vector<ScenarioCost>& own = {});
 
-/// Runs the two stages. Throws std::invalid_argument on a spec that cannot run (no scenario, no key).
+/// Runs the two stages. Throws std::invalid_argument on a spec that cannot run (no scenario, no key, the allocation's
+/// weight searched without TuneSpec::allocation = kWeighted).
 TuneResult tune(const TuneSpec& spec);
 
 }  // namespace skid::sim

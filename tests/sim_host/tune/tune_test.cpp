@@ -250,6 +250,13 @@ TEST(Tune, AnAllocationPriorityIsPartOfTheResultOnlyWhereItBeatsTheHandSetGains)
   DOUBLES_EQUAL(yaw2.cost, thrust2.cost, 0);
   DOUBLES_EQUAL(r2.hand_cost, r2.best_cost, 0);
   CHECK_FALSE(r2.tuned_allocation.has_value());
+  // The weighted fit's weight is searched only with that fit (the file would not carry it otherwise).
+  sim::TuneSpec weight = spec2;
+  weight.keys = {{"controllers.backstepping.k1", 3, 3, true}, {"allocation.thrust_weight_m2", 0.01, 10, true}};
+  CHECK_THROWS(std::invalid_argument, sim::tune(weight));
+  weight.allocation = control::AllocationPriority::kWeighted;
+  weight.evals = 2;
+  CHECK_TRUE(sim::tune(weight).evaluations == 2);
 }
 
 TEST(Tune, GainsFileChangesOnlyTheKeysItGives) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iterator>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -133,13 +134,15 @@ int tune_command(int argc, char** argv) {
       }
     if (!replaced) spec.keys.push_back(k);
   }
-  for (const TuneKey& k : spec.keys)
-    if (k.key.rfind("allocation.", 0) == 0 && spec.allocation != control::AllocationPriority::kWeighted)
-      return usage("--box " + k.key + " needs --allocation weighted (the weight acts in the weighted fit only)");
   if (!start_file.empty()) spec.start = key_values(start, spec.keys);
   if (out.empty()) out = "out/tune/" + std::string(control::to_string(spec.controller)) + ".gains.yaml";
 
-  const TuneResult r = tune(spec);
+  TuneResult r;
+  try {
+    r = tune(spec);
+  } catch (const std::invalid_argument& e) {  // a spec tune() refuses before any run (the allocation's weight)
+    return usage(e.what());
+  }
 
   std::string report;
   report += "command: " + command + "\n";

@@ -32,6 +32,12 @@ void apply(Scenario& sc, const YAML::Node& root, const std::string& source) {
   sc.robot.allocation = g.allocation;
 }
 
+/// Appends each line of text to out, after prefix.
+void append_lines(std::string& out, const std::string& text, const char* prefix) {
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) out += prefix + line + "\n";
+}
+
 }  // namespace
 
 void apply_gains_text(Scenario& sc, const std::string& yaml_text, const std::string& source) {
@@ -43,8 +49,7 @@ void apply_gains_file(Scenario& sc, const std::string& path) { apply(sc, config_
 std::string gains_fragment(const control::ControllersConfig<double>& c, control::ControllerKind kind,
                            const std::string& comment, const control::AllocationConfig<double>* allocation) {
   std::string out;
-  std::istringstream lines(comment);
-  for (std::string line; std::getline(lines, line);) out += "# " + line + "\n";
+  append_lines(out, comment, "# ");
   out += "controllers:\n  ";
   out += control::to_string(kind);
   out += ":\n";
@@ -56,12 +61,10 @@ std::string gains_fragment(const control::ControllersConfig<double>& c, control:
       body = config_file::write_yaml(c.backstepping.params(), &c.backstepping);
       break;
   }
-  std::istringstream b(body);
-  for (std::string line; std::getline(b, line);) out += "    " + line + "\n";
+  append_lines(out, body, "    ");
   if (allocation != nullptr) {
     out += "allocation:\n";
-    std::istringstream a(config_file::write_yaml(allocation->params(), allocation));
-    for (std::string line; std::getline(a, line);) out += "  " + line + "\n";
+    append_lines(out, config_file::write_yaml(allocation->params(), allocation), "  ");
   }
   return out;
 }

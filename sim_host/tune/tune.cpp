@@ -358,7 +358,8 @@ TuneResult tune(const TuneSpec& spec) {
   if (spec.keys.empty()) throw std::invalid_argument("tune needs at least one key");
   for (const TuneKey& k : spec.keys)  // the file would not carry a weight searched without the weighted fit
     if (k.key == kAllocationWeightKey && spec.allocation != control::AllocationPriority::kWeighted)
-      throw std::invalid_argument("tune: " + kAllocationWeightKey + " needs the weighted allocation");
+      throw std::invalid_argument("--box " + kAllocationWeightKey +
+                                  " needs --allocation weighted (the weight acts in the weighted fit only)");
   const std::size_t n = spec.keys.size();
   TuneResult res;
   if (!spec.start.empty() && spec.start.size() != n) throw std::invalid_argument("tune: one start value per key");
@@ -385,7 +386,8 @@ TuneResult tune(const TuneSpec& spec) {
   std::vector<double> ul = cube.unit(obj.best());
   run_stage(n >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, ul, spec.evals - obj.count(), obj, 0.05);
   res.evaluations = obj.count();
-  if (obj.best_cost() < res.hand_cost) {
+  const bool searched_point_won = obj.best_cost() < res.hand_cost;
+  if (searched_point_won) {
     res.best = obj.best();
     res.best_cost = obj.best_cost();
     res.best_terms = obj.best_terms();
@@ -398,7 +400,7 @@ TuneResult tune(const TuneSpec& spec) {
   const std::string refused = apply_values(sc, spec.keys, res.best);
   if (!refused.empty()) throw std::logic_error("tune: the best gains are refused: " + refused);
   res.tuned = sc.robot.controllers;
-  if (spec.allocation && obj.best_cost() < res.hand_cost) {
+  if (spec.allocation && searched_point_won) {
     res.tuned_allocation = sc.robot.allocation;
     res.tuned_allocation->priority = *spec.allocation;
   }
